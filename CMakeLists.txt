@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(tachopll VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TACHOPLL_WERROR "Treat compiler warnings as errors" OFF)
+option(TACHOPLL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(NLopt REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(TACHOPLL_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# The chip models are data: datasheets/*.json, compiled into the library.
+set(TACHOPLL_DATASHEETS
+    ${CMAKE_SOURCE_DIR}/datasheets/cd4046b.json
+    ${CMAKE_SOURCE_DIR}/datasheets/74hc4046a.json)
+set(TACHOPLL_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_datasheets.cpp)
+string(REPLACE ";" "|" TACHOPLL_DATASHEETS_ARG "${TACHOPLL_DATASHEETS}")
+add_custom_command(
+  OUTPUT ${TACHOPLL_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DINPUTS=${TACHOPLL_DATASHEETS_ARG} -DOUTPUT=${TACHOPLL_EMBEDDED}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_datasheets.cmake
+  DEPENDS ${TACHOPLL_DATASHEETS} ${CMAKE_SOURCE_DIR}/cmake/embed_datasheets.cmake
+  COMMENT "Embedding datasheets/*.json"
+  VERBATIM)
+
+add_library(tachopll_core STATIC
+  src/units/engineering_notation.cpp
+  src/spec/input_error.cpp
+  src/spec/spec_json.cpp
+  src/window/frequency_window.cpp
+  src/window/feasibility.cpp
+  src/chips/table_1d.cpp
+  src/chips/vco_law.cpp
+  src/chips/chip_model.cpp
+  src/chips/chip_library.cpp
+  src/chips/chip_checks.cpp
+  src/chips/eseries.cpp
+  src/design/spec_check.cpp
+  src/design/nlopt_minimizer.cpp
+  src/report/check_output.cpp
+  src/cli/commands.cpp
+  ${TACHOPLL_EMBEDDED})
+target_include_directories(tachopll_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(tachopll_core PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen
+                                           NLopt::nlopt)
+target_compile_definitions(tachopll_core PRIVATE TACHOPLL_VERSION="${PROJECT_VERSION}")
+
+add_executable(tachopll src/cli/main.cpp)
+target_link_libraries(tachopll PRIVATE tachopll_core)
+
+add_executable(fit_vco_law tools/fit_vco_law.cpp)
+target_link_libraries(fit_vco_law PRIVATE tachopll_core)
+
+if(TACHOPLL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

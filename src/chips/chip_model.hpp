@@ -1,0 +1,107 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "chips/phase_comparator.hpp"
+#include "chips/table_1d.hpp"
+#include "chips/vco_law.hpp"
+#include "units/quantity.hpp"
+
+namespace tachopll {
+
+/// A value range of one part with the datasheet sentence it comes from.
+struct PartRange {
+  double min{0.0};  ///< SI units (Ω or F).
+  double max{0.0};
+  bool may_be_open{false};  ///< R2 may be left open (no offset).
+  std::string source;
+};
+
+/// One digitised datasheet curve: f versus C1 (x = "c1_f") or versus VCO_IN (x = "vco_in_v").
+struct DigitisedCurve {
+  std::string figure;   ///< e.g. "NX Fig. 7".
+  VcoParts parts;       ///< R1/R2 (open = ∞); C1 is set per point when x = "c1_f".
+  Volt supply{0.0};
+  bool x_is_c1{true};
+  bool vco_in_half_supply{false};  ///< VCO_IN = VDD/2 (f0 curves); else `vco_in`.
+  Volt vco_in{0.0};
+  std::vector<std::pair<double, double>> points;  ///< (x in F or V, f in Hz).
+};
+
+/// The region of the digitised data the VCO law was fitted on.
+struct FitDomain {
+  double r_min_ohm{0.0}, r_max_ohm{0.0}, c1_min_f{0.0};
+  double vco_in_min_v{0.0}, vco_in_max_below_vdd_v{0.0};
+  std::string text;
+};
+
+/// Demodulator output (pin 10): a source follower (4000B) or a unity buffer (74HC).
+struct DemodulatorModel {
+  std::string kind;     ///< "source-follower" or "buffer".
+  Ohm min_load{0.0};    ///< smallest RS from pin 10 to VSS.
+  Ohm max_load{0.0};    ///< largest RS (0 = no limit).
+  Table1D offset_10k;   ///< VCO_IN − V_pin10 (V) vs VDD at RS = 10 k.
+  Table1D offset_50k;   ///< the same at RS ≥ 50 k.
+  Volt offset_max{0.0};
+  std::string source;
+
+  /// VCO_IN − V_pin10 at supply `vdd` and load `rs` (interpolated between the 10 k and 50 k rows).
+  Volt Offset(Volt vdd, Ohm rs) const;
+};
+
+/// A PLL chip as data: everything tachopll knows about it comes from datasheets/<part>.json,
+/// each figure with its source.
+struct ChipModel {
+  std::string part;
+  std::vector<std::string> aliases;
+  std::string family;
+  std::string description;
+  std::map<std::string, std::string> sources;  ///< source id → document.
+
+  double supply_min_v{0.0}, supply_max_v{0.0};   ///< accepted supply range.
+  double pll_supply_min_v{0.0}, pll_supply_max_v{0.0};  ///< recommended for PLL operation.
+  std::string supply_source;
+
+  PartRange r1, r2, c1;
+  double c1_min_at_10v_f{0.0};     ///< C1 minimum at VDD ≥ 10 V.
+  double r1_parallel_r2_min_ohm{0.0};
+
+  VcoLaw vco;
+  std::string vco_law_text, vco_source;
+  double fit_max_rel_error{0.0};   ///< largest |f_law/f_digitised − 1|, gain (R1) curves.
+  double fit_stated_bound{0.0};    ///< the bound the tests hold the gain fit to.
+  double fit_offset_max_rel_error{0.0};  ///< the same for the offset (R2) curves.
+  double fit_offset_stated_bound{0.0};
+  double linear_low_v{0.0};        ///< VCO_IN linear range: [low, VDD − high_below_vdd].
+  double linear_high_below_vdd_v{0.0};
+  std::string linear_source;
+  Table1D f_max_typ, f_max_min;    ///< highest VCO frequency (Hz) vs VDD.
+  std::string f_max_source;
+  double part_to_part_spread{0.0}; ///< relative, ±, with identical passive parts.
+  std::string spread_source;
+  Table1D temperature_coefficient;  ///< relative change of f per °C vs VDD.
+  std::string tempco_source;
+  Table1D linearity;                ///< relative linearity error vs VDD.
+  Ohm vco_input_resistance{0.0};
+
+  std::map<std::string, PhaseComparatorModel> phase_comparators;  ///< "PC1", "PC2", ("PC3").
+  DemodulatorModel demodulator;
+
+  std::vector<DigitisedCurve> digitised;
+  FitDomain fit_domain;
+  std::string digitised_source;
+
+  /// VCO_IN span over which f(V) is specified linear at supply `vdd`.
+  Volt LinearLow(Volt) const { return Volt(linear_low_v); }
+  Volt LinearHigh(Volt vdd) const { return vdd - Volt(linear_high_below_vdd_v); }
+  /// The smallest C1 allowed at supply `vdd`.
+  Farad C1Min(Volt vdd) const;
+  /// The parts of a datasheet curve point (x = C1 or VCO_IN) and the VCO_IN it was taken at.
+  std::pair<VcoParts, Volt> PointConditions(const DigitisedCurve& curve, double x) const;
+  /// True when a digitised point lies in the fit domain.
+  bool InFitDomain(const DigitisedCurve& curve, double x) const;
+};
+
+}  // namespace tachopll

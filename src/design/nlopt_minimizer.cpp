@@ -1,0 +1,132 @@
+#include "design/nlopt_minimizer.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <exception>
+#include <limits>
+#include <nlopt.hpp>
+
+namespace tachopll {
+namespace {
+
+struct Context {
+  const Objective* objective = nullptr;
+  int evaluations = 0;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+  std::exception_ptr error;
+};
+
+// NLopt 2.7 calls a plain function; anything but forced_stop escaping it is undefined.
+double Trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+  auto* ctx = static_cast<Context*>(data);
+  try {
+    const double f = (*ctx->objective)(x);
+    ++ctx->evaluations;
+    if (f < ctx->best) {
+      ctx->best = f;
+      ctx->best_x = x;
+    }
+    return f;
+  } catch (...) {
+    ctx->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+TerminationType Classify(nlopt::result r) {
+  switch (r) {
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+    case nlopt::SUCCESS: return TerminationType::kConverged;
+    case nlopt::STOPVAL_REACHED: return TerminationType::kStopValue;
+    case nlopt::MAXEVAL_REACHED:
+    case nlopt::MAXTIME_REACHED: return TerminationType::kMaxEvaluations;
+    case nlopt::ROUNDOFF_LIMITED: return TerminationType::kRoundoffLimited;
+    default: return TerminationType::kFailure;
+  }
+}
+
+const char* ResultText(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stop value reached";
+    case nlopt::FTOL_REACHED: return "relative/absolute f tolerance reached";
+    case nlopt::XTOL_REACHED: return "relative/absolute x tolerance reached";
+    case nlopt::MAXEVAL_REACHED: return "evaluation budget exhausted";
+    case nlopt::MAXTIME_REACHED: return "time budget exhausted";
+    case nlopt::ROUNDOFF_LIMITED: return "round-off limited";
+    case nlopt::FORCED_STOP: return "forced stop";
+    case nlopt::OUT_OF_MEMORY: return "out of memory";
+    case nlopt::INVALID_ARGS: return "invalid arguments";
+    default: return "failure";
+  }
+}
+
+nlopt::result RunStage(const std::string& algorithm, int max_evaluations, double tolerance,
+                       unsigned seed, Context& ctx, std::vector<double>& x,
+                       const std::vector<double>& lower, const std::vector<double>& upper) {
+  nlopt::srand(seed);
+  nlopt::opt opt(algorithm.c_str(), static_cast<unsigned>(x.size()));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(&Trampoline, &ctx);
+  opt.set_maxeval(max_evaluations);
+  opt.set_xtol_rel(tolerance);
+  opt.set_ftol_rel(tolerance);
+  double f = 0.0;
+  try {
+    return opt.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  }
+}
+
+}  // namespace
+
+std::string MinimizationSummary::BriefReport() const {
+  const char* t = termination == TerminationType::kConverged         ? "CONVERGED"
+                  : termination == TerminationType::kStopValue       ? "STOP VALUE"
+                  : termination == TerminationType::kMaxEvaluations  ? "MAX EVALUATIONS"
+                  : termination == TerminationType::kRoundoffLimited ? "ROUNDOFF LIMITED"
+                                                                     : "FAILURE";
+  return fmt::format("{}: cost {:.6g} -> {:.6g} in {} evaluations ({})", t, initial_cost,
+                     final_cost, evaluations, message);
+}
+
+MinimizationSummary Minimize(const Objective& objective, std::vector<double> x0,
+                             const std::vector<double>& lower, const std::vector<double>& upper,
+                             const MinimizerOptions& options) {
+  Context ctx;
+  ctx.objective = &objective;
+  MinimizationSummary s;
+  s.initial_cost = objective(x0);
+  ctx.best = s.initial_cost;
+  ctx.best_x = x0;
+  std::vector<std::string> messages;
+  nlopt::result last = nlopt::SUCCESS;
+  std::vector<double> x = x0;
+  if (!options.global_algorithm.empty()) {
+    last = RunStage(options.global_algorithm, options.global_max_evaluations,
+                    options.relative_tolerance, options.seed, ctx, x, lower, upper);
+    messages.push_back(fmt::format("{}: {}", options.global_algorithm, ResultText(last)));
+    x = ctx.best_x;
+  }
+  if (!ctx.error && !options.local_algorithm.empty()) {
+    last = RunStage(options.local_algorithm, options.local_max_evaluations,
+                    options.relative_tolerance, options.seed, ctx, x, lower, upper);
+    messages.push_back(fmt::format("{}: {}", options.local_algorithm, ResultText(last)));
+  }
+  if (ctx.error) std::rethrow_exception(ctx.error);
+  s.termination = Classify(last);
+  s.message = fmt::format("{}", fmt::join(messages, "; "));
+  s.final_cost = ctx.best;
+  s.x = ctx.best_x;
+  s.evaluations = ctx.evaluations + 1;
+  return s;
+}
+
+}  // namespace tachopll

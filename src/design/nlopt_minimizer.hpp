@@ -1,0 +1,48 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tachopll {
+
+/// Options of a bounded, derivative-free minimisation: an optional global stage then a local one.
+struct MinimizerOptions {
+  std::string global_algorithm{"GN_CRS2_LM"};  ///< NLopt name, or "" to skip the global stage.
+  std::string local_algorithm{"LN_BOBYQA"};    ///< NLopt name, or "" to skip the local stage.
+  int global_max_evaluations{1500};
+  int local_max_evaluations{1500};
+  double relative_tolerance{1e-9};  ///< on x and on f, for the local stage.
+  unsigned seed{42};                ///< nlopt::srand before each stage: same inputs, same answer.
+};
+
+enum class TerminationType {
+  kConverged,         ///< f or x tolerance reached.
+  kStopValue,         ///< the objective reached its stop value.
+  kMaxEvaluations,    ///< the evaluation budget ran out (the best point is kept).
+  kRoundoffLimited,   ///< NLopt could not improve further within round-off (point kept).
+  kFailure,           ///< NLopt reported an error.
+};
+
+/// The outcome of a minimisation, Ceres Summary style.
+struct MinimizationSummary {
+  TerminationType termination{TerminationType::kFailure};
+  std::string message;        ///< NLopt's reason, readable.
+  double initial_cost{0.0};
+  double final_cost{0.0};
+  int evaluations{0};
+  std::vector<double> x;      ///< the best point found.
+
+  /// One line: "<termination>: cost a -> b in n evaluations (message)".
+  std::string BriefReport() const;
+};
+
+using Objective = std::function<double(const std::vector<double>&)>;
+
+/// Minimises `objective` over the box [lower, upper] starting at `x0`. NLopt lives only in this
+/// function's .cpp; an exception thrown by the objective stops the run and is rethrown.
+MinimizationSummary Minimize(const Objective& objective, std::vector<double> x0,
+                             const std::vector<double>& lower, const std::vector<double>& upper,
+                             const MinimizerOptions& options);
+
+}  // namespace tachopll

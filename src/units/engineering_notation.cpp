@@ -1,0 +1,206 @@
+#include "units/engineering_notation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+namespace tachopll {
+namespace {
+
+constexpr std::string_view kMicroSign = "\xC2\xB5";  // U+00B5, as typed on most keyboards
+constexpr std::string_view kGreekMu = "\xCE\xBC";    // U+03BC
+constexpr std::string_view kOhmSign = "\xCE\xA9";    // U+03A9
+constexpr std::string_view kOhmSymbol = "\xE2\x84\xA6";  // U+2126
+
+struct Prefix {
+  std::string_view text;
+  int exponent;
+};
+
+// Order matters: multi-byte and longer spellings first.
+constexpr std::array<Prefix, 11> kPrefixes{{{kMicroSign, -6},
+                                            {kGreekMu, -6},
+                                            {"meg", 6},
+                                            {"p", -12},
+                                            {"n", -9},
+                                            {"u", -6},
+                                            {"m", -3},
+                                            {"k", 3},
+                                            {"K", 3},
+                                            {"M", 6},
+                                            {"G", 9}}};
+
+constexpr std::array<std::string_view, 10> kUnits{
+    {"ohms", "ohm", "Ohm", kOhmSign, kOhmSymbol, "Hz", "F", "V", "A", "s"}};
+
+bool StartsWith(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+
+[[noreturn]] void Fail(std::string_view text) {
+  throw std::invalid_argument(fmt::format(
+      "\"{}\" is not a value in engineering notation (e.g. 4k7, 220k, 100n, 2.2 M\xCE\xA9)", text));
+}
+
+}  // namespace
+
+double ParseEngineering(std::string_view text) {
+  std::string_view s = text;
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  if (s.empty()) Fail(text);
+
+  std::string mantissa;
+  size_t i = 0;
+  if (s[i] == '+' || s[i] == '-') mantissa += s[i++];
+  bool has_digit = false;
+  bool has_point = false;
+  while (i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.')) {
+    if (s[i] == '.') {
+      if (has_point) Fail(text);
+      has_point = true;
+    } else {
+      has_digit = true;
+    }
+    mantissa += s[i++];
+  }
+  if (!has_digit) Fail(text);
+  bool has_exponent = false;
+  if (i + 1 < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    size_t j = i + 1;
+    if (s[j] == '+' || s[j] == '-') ++j;
+    if (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) {
+      has_exponent = true;
+      mantissa += 'e';
+      for (size_t k = i + 1; k < j; ++k) mantissa += s[k];
+      i = j;
+      while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) mantissa += s[i++];
+    }
+  }
+  std::string_view rest = s.substr(i);
+  while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+
+  int exponent = 0;
+  bool prefix_is_point = false;
+  for (const Prefix& p : kPrefixes) {
+    if (StartsWith(rest, p.text)) {
+      // "1 m" could be a bare prefix; "1 ms" is milli-seconds; "1 F" is farad, not femto.
+      exponent = p.exponent;
+      rest.remove_prefix(p.text.size());
+      prefix_is_point = true;
+      break;
+    }
+  }
+  if (!prefix_is_point && (StartsWith(rest, "R") || StartsWith(rest, "r"))) {
+    rest.remove_prefix(1);  // "4R7": R marks the decimal point of an ohm value
+    prefix_is_point = true;
+  }
+  std::string fraction;
+  if (prefix_is_point && !has_point && !has_exponent) {
+    while (!rest.empty() && std::isdigit(static_cast<unsigned char>(rest.front()))) {
+      fraction += rest.front();
+      rest.remove_prefix(1);
+    }
+  }
+  while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+  if (!rest.empty()) {
+    bool unit_ok = false;
+    for (std::string_view u : kUnits) {
+      if (rest == u) unit_ok = true;
+    }
+    if (!unit_ok) Fail(text);
+  }
+  if (!fraction.empty()) mantissa += "." + fraction;
+  double value = 0.0;
+  try {
+    size_t used = 0;
+    value = std::stod(mantissa, &used);
+    if (used != mantissa.size()) Fail(text);
+  } catch (const std::invalid_argument&) {
+    Fail(text);
+  } catch (const std::out_of_range&) {
+    Fail(text);
+  }
+  value *= std::pow(10.0, exponent);
+  if (!std::isfinite(value)) Fail(text);
+  return value;
+}
+
+namespace {
+
+struct Scaled {
+  double mantissa;  // in [1, 1000) after rounding to the requested digits
+  int exponent;     // multiple of 3
+};
+
+double RoundSignificant(double x, int significant) {
+  if (x == 0.0) return 0.0;
+  const double magnitude = std::floor(std::log10(std::abs(x)));
+  const double scale = std::pow(10.0, significant - 1 - magnitude);
+  return std::round(x * scale) / scale;
+}
+
+Scaled Scale(double v, int significant) {
+  if (v == 0.0 || !std::isfinite(v)) return {v, 0};
+  double r = RoundSignificant(v, significant);
+  int e3 = static_cast<int>(std::floor(std::log10(std::abs(r)) / 3.0)) * 3;
+  e3 = std::clamp(e3, -12, 9);
+  double m = r / std::pow(10.0, e3);
+  m = RoundSignificant(m, significant);
+  if (std::abs(m) >= 1000.0 && e3 < 9) {
+    e3 += 3;
+    m = RoundSignificant(m / 1000.0, significant);
+  }
+  return {m, e3};
+}
+
+std::string_view PrefixFor(int e3) {
+  switch (e3) {
+    case -12: return "p";
+    case -9: return "n";
+    case -6: return kMicroSign;
+    case -3: return "m";
+    case 3: return "k";
+    case 6: return "M";
+    case 9: return "G";
+    default: return "";
+  }
+}
+
+std::string Trimmed(double m, int significant) {
+  std::string s = fmt::format("{:.{}f}", m, std::max(0, significant - 1 -
+                                                       static_cast<int>(std::floor(std::log10(
+                                                           std::max(std::abs(m), 1.0))))));
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string FormatSi(double si_value, std::string_view unit, int significant) {
+  if (!std::isfinite(si_value)) return fmt::format("{} {}", si_value, unit);
+  const Scaled sc = Scale(si_value, significant);
+  return fmt::format("{} {}{}", Trimmed(sc.mantissa, significant), PrefixFor(sc.exponent), unit);
+}
+
+std::string FormatPartValue(double si_value, bool is_resistor, int significant) {
+  const Scaled sc = Scale(si_value, significant);
+  std::string_view prefix = PrefixFor(sc.exponent);
+  if (prefix == kMicroSign) prefix = "u";  // BOMs and CAD tools expect ASCII
+  if (prefix.empty()) prefix = is_resistor ? "R" : "F";
+  const std::string digits = Trimmed(sc.mantissa, significant);
+  std::string out;
+  out.reserve(digits.size() + prefix.size());
+  const size_t point = digits.find('.');
+  out.append(digits, 0, std::min(point, digits.size()));
+  out.append(prefix);
+  if (point != std::string::npos) out.append(digits, point + 1, std::string::npos);
+  return out;
+}
+
+}  // namespace tachopll

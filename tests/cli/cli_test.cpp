@@ -1,0 +1,166 @@
+// End-to-end tests of the tachopll binary: exit codes, messages, JSON output.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace tachopll {
+namespace {
+
+struct RunResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+RunResult Run(const std::string& args) {
+  const std::string err_file =
+      (std::filesystem::temp_directory_path() / ("tachopll_cli_test_" + std::to_string(::getpid()) + ".err")).string();
+  const std::string command = std::string("cd ") + TACHOPLL_SOURCE_DIR + " && " + TACHOPLL_BINARY +
+                              " " + args + " 2>" + err_file;
+  RunResult r{-1, "", ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = test::ReadFile(err_file);
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+int CountLines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+TEST_CASE("check on the Pioneer sample: feasible, the window, exit 0") {
+  const RunResult r = Run("check designs/pioneer-2dx.json");
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  CHECK_THAT(r.out, Catch::Contains("verdict: feasible"));
+  CHECK_THAT(r.out, Catch::Contains("6.54 Hz"));
+  CHECK_THAT(r.out, Catch::Contains("1.01 Hz"));
+}
+
+TEST_CASE("check --json prints the contract's keys") {
+  const RunResult r = Run("check designs/pioneer-2dx.json --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j.at("feasible").get<bool>());
+  CHECK(j.at("reasons").is_array());
+  for (const char* key : {"f_emin_hz", "f_emax_hz", "f_vmax_hz", "f_c_min_hz", "f_c_max_hz"}) {
+    INFO(key);
+    CHECK(j.at("bounds").at(key).is_number());
+  }
+  CHECK(j["bounds"]["f_emin_hz"].get<double>() == Approx(6.5382).epsilon(1e-4));
+}
+
+TEST_CASE("The infeasible sample exits 1 with a computed remedy") {
+  const RunResult r = Run("check designs/infeasible-fast-loop.json");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Contains("INFEASIBLE"));
+  CHECK_THAT(r.out, Catch::Contains("at least 18 holes"));
+  const RunResult j = Run("check designs/infeasible-fast-loop.json --json");
+  CHECK(j.exit_code == 1);
+  const nlohmann::json doc = nlohmann::json::parse(j.out);
+  CHECK_FALSE(doc["feasible"].get<bool>());
+  CHECK(doc["remedies"].size() >= 4);
+}
+
+TEST_CASE("Every feasible sample robot checks feasible") {
+  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr",
+                           "fast-amr-500line"}) {
+    INFO(name);
+    CHECK(Run(std::string("check designs/") + name + ".json").exit_code == 0);
+  }
+}
+
+TEST_CASE("Several specs give one summary line each, and the worst exit code") {
+  const RunResult ok = Run("check designs/pioneer-2dx.json designs/hobby-2wd-20slot.json");
+  CHECK(ok.exit_code == 0);
+  CHECK(CountLines(ok.out) == 2);
+  const RunResult mixed = Run("check designs/pioneer-2dx.json designs/infeasible-fast-loop.json");
+  CHECK(mixed.exit_code == 1);
+  CHECK(CountLines(mixed.out) == 2);
+  const RunResult bad =
+      Run("check designs/pioneer-2dx.json tests/data/bad/holes-zero.json designs/infeasible-fast-loop.json");
+  CHECK(bad.exit_code == 2);
+  CHECK(CountLines(bad.out) == 3);
+  CHECK_THAT(bad.err, Catch::Contains("encoder.holes"));
+  const RunResult json = Run("check designs/pioneer-2dx.json tests/data/bad/holes-zero.json --json");
+  CHECK(json.exit_code == 2);
+  CHECK(nlohmann::json::parse(json.out).size() == 2);
+}
+
+TEST_CASE("Bad inputs exit 2 with one line per problem naming the field") {
+  struct Case {
+    const char* file;
+    const char* field;  // what the message must name
+  };
+  const std::vector<Case> cases{
+      {"tests/data/bad/malformed.json", "line 2, column"},
+      {"tests/data/bad/empty.json", "empty"},
+      {"tests/data/bad/whitespace-only.json", "empty"},
+      {"tests/data/bad/does-not-exist.json", "no such file"},
+      {"tests/data/bad", "is a directory"},
+      {"tests/data/bad/not-an-object.json", "JSON object"},
+      {"tests/data/bad/holes-string.json", "encoder.holes"},
+      {"tests/data/bad/holes-fractional.json", "encoder.holes"},
+      {"tests/data/bad/holes-zero.json", "encoder.holes"},
+      {"tests/data/bad/holes-huge.json", "encoder.holes"},
+      {"tests/data/bad/diameter-zero.json", "wheel.diameter_m"},
+      {"tests/data/bad/diameter-tiny.json", "wheel.diameter_m"},
+      {"tests/data/bad/speed-negative.json", "motion.min_speed_m_s"},
+      {"tests/data/bad/min-above-max.json", "motion.min_speed_m_s"},
+      {"tests/data/bad/duty-one.json", "encoder.duty_cycle"},
+      {"tests/data/bad/unknown-key.json", "encoder.hoels"},
+      {"tests/data/bad/unknown-section.json", "did you mean \"encoder\""},
+      {"tests/data/bad/unknown-chip.json", "pll.chip"},
+      {"tests/data/bad/supply-too-high.json", "pll.supply_v"},
+      {"tests/data/bad/supply-corner.json", "pll.supply_v"},
+      {"tests/data/bad/hc-supply.json", "TIHC"},
+      {"tests/data/bad/missing-motor.json", "motor: required key is missing"},
+      {"tests/data/bad/null-value.json", "adc.bits"},
+      {"tests/data/bad/bits-bool.json", "adc.bits"},
+      {"tests/data/bad/bad-phase-comparator.json", "pll.phase_comparator"},
+      {"tests/data/bad/bad-series.json", "parts.resistor_series"},
+      {"tests/data/bad/profile-low-above-high.json", "profiles.square.low_m_s"},
+      {"tests/data/bad/wheel-not-object.json", "wheel: must be an object"},
+      {"tests/data/bad/chirp-reverses.json", "profiles.chirp.amplitude_m_s"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.file);
+    const RunResult r = Run(std::string("check ") + c.file);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Contains(c.field));
+    CHECK_THAT(r.err, Catch::StartsWith("error: "));
+    // One line per problem, each in the contract's shape.
+    for (size_t pos = 0; pos < r.err.size();) {
+      const size_t end = r.err.find('\n', pos);
+      CHECK(r.err.compare(pos, 7, "error: ") == 0);
+      pos = end == std::string::npos ? r.err.size() : end + 1;
+    }
+  }
+}
+
+TEST_CASE("Usage: help, version, unknown commands and options") {
+  CHECK(Run("--help").exit_code == 0);
+  CHECK_THAT(Run("--help").out, Catch::Contains("check SPEC"));
+  CHECK(Run("check --help").exit_code == 0);
+  CHECK_THAT(Run("--version").out, Catch::StartsWith("tachopll "));
+  CHECK(Run("").exit_code == 2);
+  CHECK(Run("frobnicate").exit_code == 2);
+  CHECK(Run("check").exit_code == 2);
+  CHECK(Run("check designs/pioneer-2dx.json --jsn").exit_code == 2);
+  CHECK_THAT(Run("check designs/pioneer-2dx.json --jsn").err, Catch::Contains("--jsn"));
+}
+
+}  // namespace tachopll

@@ -1,0 +1,210 @@
+#include "spec/spec_json.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "spec/input_error.hpp"
+#include "test_support.hpp"
+
+namespace tachopll {
+namespace {
+
+using nlohmann::json;
+
+const json kMinimal = json::parse(R"({
+  "wheel": { "diameter_m": 0.185 },
+  "encoder": { "holes": 38 },
+  "motion": { "max_speed_m_s": 1.6, "min_speed_m_s": 0.1, "max_accel_m_s2": 0.3 },
+  "motor": { "natural_frequency_hz": 1.0, "damping_ratio": 0.7 }
+})");
+
+Spec Parse(const json& j) { return ParseSpec(j.dump(), "test.json"); }
+
+/// The problems the loader reports for `j` (empty when it loads).
+std::vector<InputProblem> Problems(const json& j) {
+  try {
+    Parse(j);
+  } catch (const InputError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+bool HasProblemAt(const json& j, const std::string& path) {
+  for (const InputProblem& p : Problems(j)) {
+    if (p.path == path) return true;
+  }
+  return false;
+}
+
+json With(json j, const json::json_pointer& where, const json& value) {
+  j[where] = value;
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("A minimal spec loads and takes the documented defaults") {
+  const Spec s = Parse(kMinimal);
+  CHECK(s.wheel.diameter.value() == 0.185);
+  CHECK(s.encoder.holes == 38);
+  CHECK(s.encoder.turns_per_wheel_turn == 1.0);
+  CHECK(s.encoder.duty_cycle == 0.5);
+  CHECK(s.motion.max_decel.value() == 0.3);  // defaults to max_accel
+  CHECK_FALSE(s.motion.bandwidth.has_value());
+  CHECK(s.pll.chip == "CD4046B");
+  CHECK(s.pll.supply.value() == 5.0);
+  CHECK(s.pll.supply_tolerance == 0.05);
+  CHECK(s.pll.phase_comparator == PhaseComparatorChoice::kAuto);
+  CHECK(s.pll.loop_filter == LoopFilterChoice::kAuto);
+  CHECK(s.adc.bits == 12);
+  CHECK(s.adc.vref.value() == 5.0);  // = supply
+  CHECK(s.adc.sample_rate.value() == 100.0);
+  CHECK(s.parts.resistor_series == "E24");
+  CHECK(s.parts.capacitor_series == "E12");
+  CHECK(s.requirements.max_error.value() == Approx(0.016));  // 1 % of max speed
+  CHECK(s.requirements.max_lag.value() == 0.5);
+  bool recorded = false;
+  for (const DefaultUsed& d : s.defaults_used) recorded |= d.path == "adc.vref_v";
+  CHECK(recorded);
+}
+
+TEST_CASE("Every sample robot in designs/ loads") {
+  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr",
+                           "fast-amr-500line", "infeasible-fast-loop"}) {
+    INFO(name);
+    const Spec s = LoadSpecFile(test::SourcePath(std::string("designs/") + name + ".json"));
+    CHECK_FALSE(s.source.empty());
+    CHECK_FALSE(s.name.empty());
+  }
+}
+
+TEST_CASE("The Pioneer sample carries the paper's profiles exactly") {
+  const Spec s = test::PioneerSpec();
+  REQUIRE(s.profiles.square);
+  REQUIRE(s.profiles.triangle);
+  REQUIRE(s.profiles.chirp);
+  CHECK(s.profiles.square->low.value() == 0.3);
+  CHECK(s.profiles.square->high.value() == 1.2);
+  CHECK(s.profiles.triangle->period.value() == 8.0);
+  CHECK(s.profiles.chirp->f_end.value() == 1.0);
+  CHECK(s.robot.wheelbase->value() == 0.33);
+}
+
+TEST_CASE("Required keys are reported by path") {
+  for (const char* key : {"/wheel/diameter_m", "/encoder/holes", "/motion/max_speed_m_s",
+                          "/motion/min_speed_m_s", "/motion/max_accel_m_s2",
+                          "/motor/natural_frequency_hz", "/motor/damping_ratio"}) {
+    INFO(key);
+    json j = kMinimal;
+    const json::json_pointer p(key);
+    j[p.parent_pointer()].erase(p.back());
+    std::string dotted = std::string(key).substr(1);
+    std::replace(dotted.begin(), dotted.end(), '/', '.');
+    CHECK(HasProblemAt(j, dotted));
+  }
+}
+
+TEST_CASE("Ranges are enforced with the allowed range in the message") {
+  struct Case {
+    const char* pointer;
+    json value;
+  };
+  const std::vector<Case> cases{
+      {"/wheel/diameter_m", 0.0},        {"/wheel/diameter_m", 11.0},
+      {"/encoder/holes", 0},             {"/encoder/holes", 2000000},
+      {"/encoder/duty_cycle", 0.0},      {"/encoder/duty_cycle", 1.0},
+      {"/encoder/turns_per_wheel_turn", 0.0}, {"/encoder/edge_jitter_s", -1e-6},
+      {"/motion/max_speed_m_s", -1.0},   {"/motion/max_accel_m_s2", 0.0},
+      {"/motion/bandwidth_hz", 0.0},     {"/motor/damping_ratio", 0.0},
+      {"/motor/natural_frequency_hz", 1e300}, {"/pll/supply_tolerance", 0.9},
+      {"/adc/bits", 0},                  {"/adc/bits", 33},
+      {"/adc/sample_rate_hz", 0.0},      {"/parts/resistor_tolerance", 0.0},
+      {"/requirements/max_error_m_s", 0.0}, {"/robot/wheelbase_m", 0.0}};
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value.dump());
+    const auto problems = Problems(With(kMinimal, json::json_pointer(c.pointer), c.value));
+    REQUIRE(problems.size() == 1);
+    CHECK(problems[0].got == c.value.dump());
+    CHECK_FALSE(problems[0].allowed.empty());
+  }
+}
+
+TEST_CASE("Types are enforced: numbers, integers, strings, objects") {
+  CHECK(HasProblemAt(With(kMinimal, "/encoder/holes"_json_pointer, "38"), "encoder.holes"));
+  CHECK(HasProblemAt(With(kMinimal, "/encoder/holes"_json_pointer, 38.5), "encoder.holes"));
+  CHECK(HasProblemAt(With(kMinimal, "/adc"_json_pointer, json{{"bits", true}}), "adc.bits"));
+  CHECK(HasProblemAt(With(kMinimal, "/pll"_json_pointer, json{{"chip", 4046}}), "pll.chip"));
+  CHECK(HasProblemAt(With(kMinimal, "/wheel"_json_pointer, 0.185), "wheel"));
+  CHECK(HasProblemAt(With(kMinimal, "/name"_json_pointer, 3), "name"));
+  // An integral float is an integer.
+  CHECK(Parse(With(kMinimal, "/encoder/holes"_json_pointer, 38.0)).encoder.holes == 38);
+  // source may be a list of strings.
+  CHECK(Parse(With(kMinimal, "/source"_json_pointer, json{"a", "b"})).source == "a b");
+}
+
+TEST_CASE("Cross-field rules") {
+  CHECK(HasProblemAt(With(kMinimal, "/motion/min_speed_m_s"_json_pointer, 1.6),
+                     "motion.min_speed_m_s"));
+  json square = kMinimal;
+  square["profiles"]["square"] = {{"low_m_s", 1.0}, {"high_m_s", 0.5}, {"period_s", 8},
+                                  {"duration_s", 20}};
+  CHECK(HasProblemAt(square, "profiles.square.low_m_s"));
+  json chirp = kMinimal;
+  chirp["profiles"]["chirp"] = {{"mean_m_s", 0.5}, {"amplitude_m_s", 0.6}, {"f_start_hz", 0.05},
+                                {"f_end_hz", 1.0}, {"duration_s", 20}};
+  CHECK(HasProblemAt(chirp, "profiles.chirp.amplitude_m_s"));
+}
+
+TEST_CASE("Unknown keys are rejected with a did-you-mean suggestion") {
+  auto problems = Problems(With(kMinimal, "/encoder/hoels"_json_pointer, 38));
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].path == "encoder.hoels");
+  CHECK_THAT(problems[0].message, Catch::Contains("did you mean \"holes\""));
+  problems = Problems(With(kMinimal, "/moter"_json_pointer, json::object()));
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0].message, Catch::Contains("\"motor\""));
+  problems = Problems(With(kMinimal, "/pll"_json_pointer, json{{"phase_comparator", "pc2"}}));
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0].message, Catch::Contains("\"PC2\""));
+  problems = Problems(With(kMinimal, "/zzzzzz"_json_pointer, 1));
+  REQUIRE(problems.size() == 1);
+  CHECK_THAT(problems[0].message, !Catch::Contains("did you mean"));
+}
+
+TEST_CASE("All problems of one file are reported at once") {
+  json j = kMinimal;
+  j["encoder"]["holes"] = 0;
+  j["wheel"]["diameter_m"] = -1;
+  j["adc"] = {{"bitz", 12}};
+  j["motion"]["min_speed_m_s"] = 5.0;
+  CHECK(Problems(j).size() == 4);
+}
+
+TEST_CASE("Malformed, empty and non-object documents are bad input") {
+  CHECK_THROWS_AS(ParseSpec("", "x.json"), InputError);
+  CHECK_THROWS_AS(ParseSpec("{\"wheel\": ", "x.json"), InputError);
+  CHECK_THROWS_AS(ParseSpec("[1]", "x.json"), InputError);
+  try {
+    ParseSpec("{\n \"a\": 1,\n}", "x.json");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.problems().at(0).message, Catch::Contains("line 3"));
+    CHECK(e.Lines().at(0).rfind("error: x.json: ", 0) == 0);
+  }
+}
+
+TEST_CASE("The error line has the contract's shape") {
+  const InputProblem p{"encoder.holes", "out of range", "0", "an integer 1 \xE2\x80\xA6 1000000"};
+  CHECK(p.Describe() == "encoder.holes: out of range (got 0; allowed an integer 1 \xE2\x80\xA6 1000000)");
+  const InputError e("s.json", {p});
+  CHECK(e.Lines().at(0) == "error: s.json: " + p.Describe());
+}
+
+TEST_CASE("Edit distance") {
+  CHECK(EditDistance("holes", "hoels") == 2);
+  CHECK(EditDistance("", "abc") == 3);
+  CHECK(EditDistance("motor", "motor") == 0);
+}
+
+}  // namespace tachopll
