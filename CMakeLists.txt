@@ -47,6 +47,15 @@ add_library(tachopll_core STATIC
   src/chips/chip_library.cpp
   src/chips/chip_checks.cpp
   src/chips/eseries.cpp
+  src/sim/profile.cpp
+  src/sim/motor_response.cpp
+  src/sim/encoder.cpp
+  src/sim/pll_circuit.cpp
+  src/sim/loop_filter.cpp
+  src/sim/pll_simulator.cpp
+  src/sim/estimators/estimators.cpp
+  src/sim/metrics.cpp
+  src/sim/scenario.cpp
   src/design/spec_check.cpp
   src/design/nlopt_minimizer.cpp
   src/report/check_output.cpp

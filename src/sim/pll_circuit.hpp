@@ -1,0 +1,77 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "chips/phase_comparator.hpp"
+#include "chips/vco_law.hpp"
+#include "units/quantity.hpp"
+
+namespace tachopll {
+
+/// The VCO as the simulator evaluates it: the chip's fitted law with its parts and supply, or an
+/// ideal linear law f = f0 + K·V (for known-answer tests). VCO_IN is clamped to [0, VDD].
+struct VcoCurve {
+  bool linear{false};
+  const VcoLaw* law{nullptr};  ///< used when !linear
+  VcoParts parts;
+  Volt vdd{5.0};
+  double f0_hz{0.0};           ///< linear law: f at V = 0 (Hz)
+  double gain_hz_per_v{0.0};   ///< linear law: K (Hz/V)
+
+  static VcoCurve Linear(double f0_hz, double gain_hz_per_v, Volt vdd);
+  static VcoCurve Chip(const VcoLaw& law, const VcoParts& parts, Volt vdd);
+
+  /// f(V) in Hz.
+  double FrequencyHz(double v) const;
+  /// df/dV in Hz/V.
+  double GainHzPerV(double v) const;
+  /// The V in [0, VDD] with f(V) = f (clamped to the rails when f is out of reach).
+  double InputFor(double f_hz) const;
+};
+
+enum class LoopFilterKind {
+  kRc,       ///< R3 in series, C2 to ground: F(s) = 1/(1 + s·R3·C2).
+  kLagLead,  ///< R3 in series, R4 + C2 to ground: F(s) = (1 + s·R4·C2)/(1 + s·(R3 + R4)·C2).
+};
+
+/// One buffered RC section of the post-filter between pin 10 and the ADC: 1/(1 + s·R·C).
+struct PostFilterStage {
+  Ohm r{0.0};
+  Farad c{0.0};
+};
+
+/// The passive loop filter and the optional post-filter.
+struct LoopFilterParts {
+  LoopFilterKind kind{LoopFilterKind::kRc};
+  Ohm r3{100e3};
+  Ohm r4{0.0};  ///< 0 for kRc.
+  Farad c2{1e-6};
+  std::vector<PostFilterStage> post;  ///< buffered first-order sections, in signal order.
+};
+
+/// speed = (V_adc − offset_v)·speed_per_volt.
+struct Calibration {
+  double speed_m_s_per_v{0.0};
+  double offset_v{0.0};
+};
+
+struct AdcModel {
+  int bits{12};
+  Volt vref{5.0};
+  Hertz sample_rate{100.0};
+};
+
+/// Everything the transient simulator needs to know about the circuit.
+struct PllCircuit {
+  VcoCurve vco;
+  PhaseComparatorKind comparator{PhaseComparatorKind::kXor};
+  Volt vdd{5.0};
+  LoopFilterParts filter;
+  Ampere pc2_leakage{0.0};   ///< current into C2 while PC2 floats (negative: discharging).
+  Volt demod_offset{0.0};    ///< VCO_IN − pin 10 (source follower ≈ 1.5–2 V; HC buffer ≈ 0).
+  AdcModel adc;
+  Calibration calibration;
+};
+
+}  // namespace tachopll

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/encoder.hpp"
+#include "sim/loop_filter.hpp"
+#include "sim/pll_circuit.hpp"
+
+namespace tachopll {
+
+/// One ADC sample of the PLL's output.
+struct PllSample {
+  double t;        ///< s
+  double vco_in;   ///< VCO_IN, V (pin 9)
+  double pin10;    ///< demodulator output, V (VCO_IN − offset, ≥ 0)
+  double adc_in;   ///< after the post-filter, V
+  int code;        ///< ADC code
+  double speed;    ///< calibrated speed, m/s
+};
+
+struct PllRunOptions {
+  Second t_begin{-1.0};   ///< start of the warm-up (< 0); the circuit starts locked there
+  Second t_end{1.0};      ///< last instant simulated; ADC samples are taken at k/f_s in [0, t_end]
+  double initial_frequency_hz{0.0};  ///< encoder frequency at t_begin (sets the locked state)
+  long max_events{200'000'000};      ///< bound on work; the run fails past it
+};
+
+enum class SimulationStatus { kReachedEnd, kFailed };
+
+/// The outcome of a run (Drake SimulatorStatus style): status, reason, figures.
+struct PllRunResult {
+  SimulationStatus status{SimulationStatus::kFailed};
+  std::string message;
+  std::vector<PllSample> samples;
+  long events{0};          ///< encoder edges + VCO edges + ADC samples processed
+  long encoder_edges{0};
+  long vco_edges{0};
+  int cycle_slips{0};      ///< SIG periods in [0, t_end] holding other than one VCO rising edge
+  double first_slip_s{-1.0};        ///< first such period's end (−1: none)
+  double first_phase_limit_s{-1.0}; ///< PC1: first SIG edge with the phase outside (0, π)
+  double min_phase_margin_rad{0.0}; ///< PC1: min distance of the phase from 0 and π
+  bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }
+};
+
+/// Event-driven transient simulation of a 4046 PLL fed by encoder edges.
+///
+/// Event semantics. The state is right-continuous: at an event instant the new value holds.
+/// Events are (1) encoder edges, as given; (2) VCO edges: the VCO output rises when its phase θ
+/// (cycles) reaches an integer and falls at integer + ½; (3) ADC samples at t = k/f_s,
+/// k = 0, 1, … while t ≤ t_end. Events at the same instant are taken in that order, so a sample
+/// sees the comparator after the edges of its instant. PC1 (XOR) drives the filter high while SIG
+/// and the VCO differ. PC2 is the 4046's edge-triggered 3-state comparator: a SIG rising edge
+/// moves its state up (−1 → 0 → +1, saturating), a VCO rising edge moves it down; +1 drives high,
+/// −1 low, 0 floats (C2 holds, less the leakage). Falling edges do not affect PC2.
+///
+/// Exactness. Between events the filter evolves in closed form (LoopFilterModel). The VCO law is
+/// linearised at the start of each segment (f ≈ f_s + K_s·(V − V_s)); its phase is then the exact
+/// integral of that line over the exact V(t), so a linear VCO is integrated exactly and the chip
+/// law leaves ½·|f''|·ΔV²·Δt per segment (f'' comes only from the law's small delay term). The next
+/// VCO edge is found by safeguarded Newton on θ(t) to 1e-13 s.
+class PllSimulator {
+ public:
+  explicit PllSimulator(const PllCircuit& circuit);
+  PllRunResult Run(const std::vector<EncoderEdge>& edges, const PllRunOptions& options) const;
+  const LoopFilterModel& filter() const { return filter_; }
+
+ private:
+  PllCircuit circuit_;
+  LoopFilterModel filter_;
+};
+
+}  // namespace tachopll

@@ -1,0 +1,278 @@
+#include "sim/profile.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "spec/input_error.hpp"
+
+namespace tachopll {
+namespace {
+
+double Frac(double x) { return x - std::floor(x); }
+
+std::vector<double> HalfPeriods(double period, double duration) {
+  std::vector<double> b;
+  for (int k = 1; k * period / 2 < duration; ++k) b.push_back(k * period / 2);
+  return b;
+}
+
+}  // namespace
+
+Profile Profile::Square(MetresPerSecond low, MetresPerSecond high, Second period,
+                        Second duration) {
+  Profile p;
+  p.kind_ = Kind::kSquare;
+  p.name_ = "square";
+  p.a_ = low.value();
+  p.b_ = high.value();
+  p.period_ = period.value();
+  p.duration_ = duration;
+  p.breakpoints_ = HalfPeriods(p.period_, duration.value());
+  p.description_ = fmt::format("square {} / {} m/s, period {} s, {} s", p.a_, p.b_, p.period_,
+                               duration.value());
+  return p;
+}
+
+Profile Profile::Triangle(MetresPerSecond low, MetresPerSecond high, Second period,
+                          Second duration) {
+  Profile p = Square(low, high, period, duration);
+  p.kind_ = Kind::kTriangle;
+  p.name_ = "triangle";
+  p.description_ = fmt::format("triangle {} .. {} m/s, period {} s, {} s", p.a_, p.b_, p.period_,
+                               duration.value());
+  return p;
+}
+
+Profile Profile::Chirp(MetresPerSecond mean, MetresPerSecond amplitude, Hertz f_start,
+                       Hertz f_end, Second duration) {
+  Profile p;
+  p.kind_ = Kind::kChirp;
+  p.name_ = "chirp";
+  p.a_ = mean.value();
+  p.b_ = amplitude.value();
+  p.f0_ = f_start.value();
+  p.f1_ = f_end.value();
+  p.duration_ = duration;
+  p.description_ = fmt::format("chirp {} +/- {} m/s, {} to {} Hz over {} s", p.a_, p.b_, p.f0_,
+                               p.f1_, duration.value());
+  return p;
+}
+
+Profile Profile::Step(MetresPerSecond from, MetresPerSecond to, Second at, Second duration) {
+  Profile p;
+  p.kind_ = Kind::kStep;
+  p.name_ = "step";
+  p.a_ = from.value();
+  p.b_ = to.value();
+  p.f0_ = at.value();
+  p.duration_ = duration;
+  if (at.value() > 0 && at < duration) p.breakpoints_ = {at.value()};
+  p.description_ = fmt::format("step {} -> {} m/s at {} s, {} s", p.a_, p.b_, p.f0_,
+                               duration.value());
+  return p;
+}
+
+Profile Profile::Table(std::string name, std::vector<std::pair<double, double>> points,
+                       Second duration) {
+  Profile p;
+  p.kind_ = Kind::kTable;
+  p.name_ = std::move(name);
+  p.table_ = std::move(points);
+  p.duration_ = duration;
+  for (const auto& [t, v] : p.table_) {
+    if (t > 0 && t < duration.value()) p.breakpoints_.push_back(t);
+  }
+  p.description_ = fmt::format("{}: {} points, {} s", p.name_, p.table_.size(), duration.value());
+  return p;
+}
+
+MetresPerSecond Profile::Speed(Second time) const {
+  const double t = std::max(time.value(), 0.0);
+  switch (kind_) {
+    case Kind::kSquare:
+      return MetresPerSecond(Frac(t / period_) < 0.5 ? a_ : b_);
+    case Kind::kTriangle: {
+      const double f = Frac(t / period_);
+      return MetresPerSecond(f < 0.5 ? a_ + (b_ - a_) * 2 * f : b_ - (b_ - a_) * (2 * f - 1));
+    }
+    case Kind::kChirp: {
+      const double d = duration_.value();
+      const double tc = std::min(t, d);
+      return MetresPerSecond(
+          a_ + b_ * std::sin(2 * kPi * (f0_ * tc + (f1_ - f0_) * tc * tc / (2 * d))));
+    }
+    case Kind::kStep:
+      return MetresPerSecond(t < f0_ ? a_ : b_);
+    case Kind::kTable: {
+      if (table_.empty()) return MetresPerSecond(0.0);
+      if (t <= table_.front().first) return MetresPerSecond(table_.front().second);
+      if (t >= table_.back().first) return MetresPerSecond(table_.back().second);
+      const auto it = std::upper_bound(table_.begin(), table_.end(), t,
+                                       [](double x, const auto& p) { return x < p.first; });
+      const auto& [t1, v1] = *it;
+      const auto& [t0, v0] = *(it - 1);
+      return MetresPerSecond(t1 > t0 ? v0 + (v1 - v0) * (t - t0) / (t1 - t0) : v1);
+    }
+  }
+  return MetresPerSecond(0.0);
+}
+
+MetresPerSecond Profile::SpeedBefore(Second time) const {
+  const double t = time.value();
+  if (t <= 0.0) return Speed(time);
+  if (kind_ == Kind::kSquare) {
+    // At t = k·P/2 the left limit is the other level.
+    const double half = t / (period_ / 2);
+    if (std::abs(half - std::round(half)) < 1e-12) {
+      return MetresPerSecond((static_cast<long>(std::llround(half)) % 2 == 1) ? a_ : b_);
+    }
+    return Speed(time);
+  }
+  if (kind_ == Kind::kStep) return MetresPerSecond(t <= f0_ ? a_ : b_);
+  if (kind_ == Kind::kTable) {
+    // A table with two points at the same time jumps there: the left limit is the first one.
+    for (size_t i = 1; i < table_.size(); ++i) {
+      if (table_[i].first == t && table_[i - 1].first == t) return MetresPerSecond(table_[i - 1].second);
+    }
+  }
+  return Speed(time);
+}
+
+std::vector<Profile> StandardProfiles(const Spec& spec, const FrequencyWindow& w) {
+  const std::vector<std::string> names{"square", "triangle", "chirp"};
+  std::vector<Profile> out;
+  for (const std::string& n : names) out.push_back(NamedProfile(n, spec, w));
+  return out;
+}
+
+Profile NamedProfile(const std::string& name, const Spec& spec, const FrequencyWindow& w) {
+  const double vmin = spec.motion.min_speed.value();
+  const double span = spec.motion.max_speed.value() - vmin;
+  // Defaults scale with the velocity bandwidth: the paper's 8 s period for a 1 Hz motor.
+  const double period = std::clamp(8.0 / w.f_vmax.value(), 0.2, 60.0);
+  const auto mps = [](double v) { return MetresPerSecond(v); };
+  if (name == "square") {
+    if (spec.profiles.square) {
+      const auto& s = *spec.profiles.square;
+      return Profile::Square(s.low, s.high, s.period, s.duration);
+    }
+    return Profile::Square(mps(vmin + 0.15 * span), mps(vmin + 0.75 * span), Second(period),
+                           Second(2.5 * period));
+  }
+  if (name == "triangle") {
+    if (spec.profiles.triangle) {
+      const auto& s = *spec.profiles.triangle;
+      return Profile::Triangle(s.low, s.high, s.period, s.duration);
+    }
+    return Profile::Triangle(mps(vmin + 0.07 * span), mps(vmin + 0.87 * span), Second(period),
+                             Second(2.5 * period));
+  }
+  if (name == "chirp") {
+    if (spec.profiles.chirp) {
+      const auto& s = *spec.profiles.chirp;
+      return Profile::Chirp(s.mean, s.amplitude, s.f_start, s.f_end, s.duration);
+    }
+    return Profile::Chirp(mps(vmin + 0.47 * span), mps(0.33 * span), 0.05 * w.f_vmax, w.f_vmax,
+                          Second(2.5 * period));
+  }
+  if (name == "step") {
+    return Profile::Step(mps(vmin + span / 15), mps(vmin + 11 * span / 15), Second(period / 8),
+                         Second(period / 8 + period / 2));
+  }
+  const double accel = spec.motion.max_accel.value();
+  const double decel = spec.motion.max_decel.value();
+  if (name == "ramp") {
+    const double lo = vmin + 0.07 * span, hi = vmin + 0.93 * span;
+    const double t1 = period / 8, t2 = t1 + (hi - lo) / accel, t3 = t2 + period / 4;
+    const double t4 = t3 + (hi - lo) / decel, end = t4 + period / 4;
+    return Profile::Table("ramp", {{0, lo}, {t1, lo}, {t2, hi}, {t3, hi}, {t4, lo}, {end, lo}},
+                          Second(end));
+  }
+  if (name == "stop") {
+    const double mid = vmin + 0.5 * span;
+    const double t1 = period / 8, t2 = t1 + mid / decel, t3 = t2 + period / 8;
+    const double t4 = t3 + mid / accel, end = t4 + period / 4;
+    return Profile::Table("stop", {{0, mid}, {t1, mid}, {t2, 0.0}, {t3, 0.0}, {t4, mid}, {end, mid}},
+                          Second(end));
+  }
+  throw UsageError(fmt::format(
+      "unknown profile '{}' (allowed: square, triangle, chirp, step, ramp, stop, or a .csv file)",
+      name));
+}
+
+Profile ParseProfileCsv(const std::string& text, const std::string& source) {
+  std::vector<InputProblem> problems;
+  std::vector<std::pair<double, double>> points;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const size_t comma = line.find(',');
+    double t = 0, v = 0;
+    bool ok = comma != std::string::npos;
+    if (ok) {
+      try {
+        size_t used_t = 0, used_v = 0;
+        const std::string ts = line.substr(0, comma), vs = line.substr(comma + 1);
+        t = std::stod(ts, &used_t);
+        v = std::stod(vs, &used_v);
+        ok = ts.find_first_not_of(" \t", used_t) == std::string::npos &&
+             vs.find_first_not_of(" \t", used_v) == std::string::npos;
+      } catch (const std::exception&) {
+        ok = false;
+      }
+    }
+    const std::string where = fmt::format("line {}", number);
+    if (!ok) {
+      if (points.empty() && problems.empty() && number == 1) continue;  // a header line
+      problems.push_back({where, "not a 't_s,speed_m_s' row", fmt::format("\"{}\"", line.substr(0, 60)),
+                          "two numbers separated by a comma"});
+      continue;
+    }
+    if (!std::isfinite(t) || !std::isfinite(v) || t < 0 || t > 3600) {
+      problems.push_back({where, "time out of range", fmt::format("{}", t), "0 \xE2\x89\xA4 t \xE2\x89\xA4 3600 s"});
+      continue;
+    }
+    if (v < 0 || v > 100) {
+      problems.push_back({where, "speed out of range (the PLL cannot measure reversal)",
+                          fmt::format("{}", v), "0 \xE2\x89\xA4 speed \xE2\x89\xA4 100 m/s"});
+      continue;
+    }
+    if (!points.empty() && t < points.back().first) {
+      problems.push_back({where, "time goes backwards", fmt::format("{}", t),
+                          fmt::format("\xE2\x89\xA5 {}", points.back().first)});
+      continue;
+    }
+    if (points.size() >= 1000000) {
+      problems.push_back({where, "too many rows", "", "at most 1000000"});
+      break;
+    }
+    points.emplace_back(t, v);
+  }
+  if (problems.empty() && points.size() < 2) {
+    problems.push_back({"", "needs at least two rows", fmt::format("{}", points.size()), "\xE2\x89\xA5 2 rows"});
+  }
+  if (problems.empty() && points.back().first <= 0.0) {
+    problems.push_back({"", "the last time must be after 0", "", "> 0 s"});
+  }
+  if (!problems.empty()) throw InputError(source, std::move(problems));
+  const double end = points.back().first;
+  return Profile::Table("csv", std::move(points), Second(end));
+}
+
+Profile LoadProfileCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, {{"", "cannot open the profile CSV", "", "a t_s,speed_m_s file"}});
+  std::stringstream s;
+  s << in.rdbuf();
+  return ParseProfileCsv(s.str(), path);
+}
+
+}  // namespace tachopll
