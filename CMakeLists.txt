@@ -57,8 +57,14 @@ add_library(tachopll_core STATIC
   src/sim/metrics.cpp
   src/sim/scenario.cpp
   src/design/spec_check.cpp
+  src/design/circuit_design.cpp
+  src/design/hand_design.cpp
+  src/design/front_end.cpp
+  src/design/design_file.cpp
   src/design/nlopt_minimizer.cpp
   src/report/check_output.cpp
+  src/report/sim_output.cpp
+  src/report/file_output.cpp
   src/cli/commands.cpp
   ${TACHOPLL_EMBEDDED})
 target_include_directories(tachopll_core PUBLIC ${CMAKE_SOURCE_DIR}/src)

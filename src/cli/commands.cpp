@@ -4,10 +4,17 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 
 #include "chips/chip_library.hpp"
+#include "design/design_file.hpp"
+#include "design/front_end.hpp"
 #include "design/spec_check.hpp"
 #include "report/check_output.hpp"
+#include "report/file_output.hpp"
+#include "report/sim_output.hpp"
+#include "sim/profile.hpp"
+#include "sim/scenario.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec_json.hpp"
 
@@ -27,9 +34,42 @@ constexpr const char* kUsage =
     "  check SPEC... [--json]   validate specs, derive the frequency window, say whether a design\n"
     "                           can exist and why (exit 0 all feasible, 1 any infeasible, 2 bad input)\n"
     "\n"
+    "  simulate SPEC_OR_DESIGN [--profile NAME|FILE.csv] [--duration S] [--csv OUT] [--seed N]\n"
+    "                           transient simulation of a design (a spec is designed first)\n"
+    "  compare SPEC [--holes 38,128,...] [--window S] [--json] [--seed N]\n"
+    "                           the reference paper's experiment: the PLL against the M, T, M/T\n"
+    "                           methods and a tracking PLL at each hole count\n"
+    "\n"
     "  tachopll --help | --version | <command> --help\n"
     "\n"
-    "design, simulate and compare (PRODUCT.md) are not part of this build yet.\n";
+    "design (PRODUCT.md) is not part of this build yet; simulate and compare run the datasheet-\n"
+    "procedure design of a spec.\n";
+
+constexpr const char* kSimulateUsage =
+    "usage: tachopll simulate SPEC_OR_DESIGN [--profile NAME|FILE.csv] [--duration S] [--csv OUT]\n"
+    "                         [--seed N]\n"
+    "\n"
+    "Runs the event-driven transient simulation of the front-end: reference profile -> motor\n"
+    "response -> encoder -> PLL -> ADC -> calibrated speed, and prints the metrics against the\n"
+    "true speed at the ADC instants. A spec is designed first (datasheet procedure); a design.json\n"
+    "gives the parts. Without --profile it runs square, triangle and chirp.\n"
+    "\n"
+    "  --profile NAME   square, triangle, chirp, step, ramp, stop, or a CSV of t_s,speed_m_s\n"
+    "  --duration S     run the profile for S seconds (0 < S <= 3600)\n"
+    "  --csv OUT        write the time series (one row per ADC sample)\n"
+    "  --seed N         encoder hole errors and jitter (default 1)\n";
+
+constexpr const char* kCompareUsage =
+    "usage: tachopll compare SPEC [--holes 38,128,512,1024,2048,4096] [--window S] [--json]\n"
+    "                        [--seed N]\n"
+    "\n"
+    "The reference paper's experiment: the PLL with the spec's encoder against the M method (and\n"
+    "the T and M/T methods and a firmware tracking PLL) with encoders of each hole count, on the\n"
+    "same motion, for the square, triangle and chirp profiles.\n"
+    "\n"
+    "  --holes LIST   hole counts for the baselines (default 38,128,512,1024,2048,4096)\n"
+    "  --window S     M-method counting window (default 1/adc.sample_rate_hz)\n"
+    "  --json         print {\"rows\": [...]} as in PRODUCT.md\n";
 
 constexpr const char* kCheckUsage =
     "usage: tachopll check SPEC... [--json]\n"
@@ -102,6 +142,152 @@ ExitStatus RunCheck(const std::vector<std::string>& args, std::ostream& out, std
   return status;
 }
 
+double ParseNumberOption(const std::string& option, const std::string& text, double lo,
+                         double hi) {
+  double x = 0;
+  size_t used = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(x > lo && x <= hi)) {
+    throw UsageError(fmt::format("{}: {} is not a number in ({}, {}]", option, text, lo, hi));
+  }
+  return x;
+}
+
+std::string OptionValue(const std::vector<std::string>& args, size_t& i) {
+  if (i + 1 >= args.size()) throw UsageError(fmt::format("{} needs a value", args[i]));
+  return args[++i];
+}
+
+struct Loaded {
+  Spec spec;
+  CircuitDesign design;
+};
+
+Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips) {
+  if (IsDesignFile(path)) {
+    LoadedDesign d = LoadDesignFile(path, chips);
+    return {d.spec, d.design};
+  }
+  const CheckReport report = CheckSpec(LoadSpecFile(path), path, chips);
+  if (!report.verdict.feasible) {
+    std::vector<InputProblem> problems;
+    for (const Finding& f : report.verdict.findings) {
+      if (f.severity == Severity::kInfeasible) problems.push_back({"", "infeasible: " + f.text, "", ""});
+    }
+    throw InputError(path, problems);
+  }
+  return {report.spec, DesignFrontEnd(report.spec, *report.chip)};
+}
+
+ExitStatus RunSimulate(const std::vector<std::string>& args, std::ostream& out) {
+  std::string path, profile_name, csv;
+  double duration = 0;
+  std::uint64_t seed = 1;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      out << kSimulateUsage;
+      return ExitStatus::kSuccess;
+    } else if (a == "--profile") {
+      profile_name = OptionValue(args, i);
+    } else if (a == "--duration") {
+      duration = ParseNumberOption(a, OptionValue(args, i), 0.0, 3600.0);
+    } else if (a == "--csv") {
+      csv = OptionValue(args, i);
+    } else if (a == "--seed") {
+      seed = static_cast<std::uint64_t>(ParseNumberOption(a, OptionValue(args, i), -1.0, 1e18));
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError(fmt::format("simulate: unknown option '{}'", a));
+    } else if (path.empty()) {
+      path = a;
+    } else {
+      throw UsageError("simulate: give one SPEC_OR_DESIGN");
+    }
+  }
+  if (path.empty()) throw UsageError("simulate: give a SPEC or design.json");
+  const Loaded loaded = LoadSpecOrDesign(path, ChipLibrary::Builtin());
+  const FrequencyWindow w = ComputeFrequencyWindow(loaded.spec);
+  std::vector<Profile> profiles;
+  if (profile_name.empty()) {
+    profiles = StandardProfiles(loaded.spec, w);
+  } else if (profile_name.size() > 4 && profile_name.substr(profile_name.size() - 4) == ".csv") {
+    profiles = {LoadProfileCsv(profile_name)};
+  } else {
+    profiles = {NamedProfile(profile_name, loaded.spec, w)};
+  }
+  if (duration > 0) {
+    for (Profile& p : profiles) p = p.WithDuration(Second(duration));
+  }
+  const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+  ScenarioOptions options;
+  options.seed = seed;
+  std::vector<ScenarioResult> runs;
+  for (const Profile& p : profiles) runs.push_back(RunScenario(loaded.spec, circuit, p, options));
+  out << FormatDesignParts(loaded.spec, loaded.design) << "\n" << FormatSimulation(loaded.spec, runs);
+  if (!csv.empty()) {
+    WriteFileAtomically(csv, SimulationCsv(runs));
+    out << fmt::format("wrote {}\n", csv);
+  }
+  return ExitStatus::kSuccess;
+}
+
+ExitStatus RunCompare(const std::vector<std::string>& args, std::ostream& out) {
+  std::string path;
+  bool json_output = false;
+  double window = 0;
+  std::uint64_t seed = 1;
+  std::vector<int> holes{38, 128, 512, 1024, 2048, 4096};
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      out << kCompareUsage;
+      return ExitStatus::kSuccess;
+    } else if (a == "--json") {
+      json_output = true;
+    } else if (a == "--window") {
+      window = ParseNumberOption(a, OptionValue(args, i), 0.0, 10.0);
+    } else if (a == "--seed") {
+      seed = static_cast<std::uint64_t>(ParseNumberOption(a, OptionValue(args, i), -1.0, 1e18));
+    } else if (a == "--holes") {
+      holes.clear();
+      std::stringstream list(OptionValue(args, i));
+      std::string item;
+      while (std::getline(list, item, ',')) {
+        holes.push_back(static_cast<int>(ParseNumberOption("--holes", item, 0.0, 1e6)));
+        if (holes.back() != std::stod(item)) throw UsageError("--holes: whole numbers only");
+      }
+      if (holes.empty()) throw UsageError("--holes: give a comma-separated list");
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError(fmt::format("compare: unknown option '{}'", a));
+    } else if (path.empty()) {
+      path = a;
+    } else {
+      throw UsageError("compare: give one SPEC");
+    }
+  }
+  if (path.empty()) throw UsageError("compare: give a SPEC");
+  const Loaded loaded = LoadSpecOrDesign(path, ChipLibrary::Builtin());
+  const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+  ScenarioOptions options;
+  options.seed = seed;
+  options.m_window_s = window;
+  options.baseline_holes = holes;
+  std::vector<ScenarioResult> runs;
+  for (const Profile& p : StandardProfiles(loaded.spec, ComputeFrequencyWindow(loaded.spec))) {
+    runs.push_back(RunScenario(loaded.spec, circuit, p, options));
+  }
+  if (json_output) {
+    out << CompareJson(runs).dump(2) << "\n";
+  } else {
+    out << FormatCompare(loaded.spec, loaded.design, runs);
+  }
+  return ExitStatus::kSuccess;
+}
+
 }  // namespace
 
 ExitStatus Run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -117,8 +303,10 @@ ExitStatus Run(const std::vector<std::string>& args, std::ostream& out, std::ost
     return ExitStatus::kSuccess;
   }
   if (command == "check") return RunCheck(rest, out, err);
-  if (command == "design" || command == "simulate" || command == "compare") {
-    throw UsageError(fmt::format("'{}' is not part of this build yet (only 'check' is)", command));
+  if (command == "simulate") return RunSimulate(rest, out);
+  if (command == "compare") return RunCompare(rest, out);
+  if (command == "design") {
+    throw UsageError("'design' is not part of this build yet (check, simulate and compare are)");
   }
   throw UsageError(fmt::format("unknown command '{}'", command));
 }

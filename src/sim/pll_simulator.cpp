@@ -83,8 +83,20 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
   long sample_index = 0;
   const long last_sample = static_cast<long>(std::floor(t_end * fs + 1e-9));
   result.samples.reserve(static_cast<size_t>(std::max(last_sample + 1, 0L)));
-  int vco_rises_since_sig = 1;
-  bool seen_sig_rise = false;
+  // Cycle slips: at the k-th SIG rising edge since t = 0, e_k = k − (θ(t_k) − θ(t_0)) is the
+  // phase the VCO has lost, in cycles. Locked, it stays within one cycle of a centre c; each time
+  // it leaves, a slip is counted and c moves by one cycle.
+  long sig_rises = -1;
+  double theta_first = 0.0, centre = 0.0;
+  auto count_slip = [&](double t_now, double theta_now) {
+    if (sig_rises == 0) theta_first = theta_now;
+    const double e = static_cast<double>(sig_rises) - (theta_now - theta_first);
+    while (std::abs(e - centre) >= 1.0) {
+      centre += e > centre ? 1.0 : -1.0;
+      ++result.cycle_slips;
+      if (result.first_slip_s < 0) result.first_slip_s = t_now;
+    }
+  };
   result.min_phase_margin_rad = std::numeric_limits<double>::infinity();
 
   double target = (std::floor(theta / phase_step) + 1.0) * phase_step;
@@ -123,10 +135,7 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
       ++result.vco_edges;
       const bool rising = target == std::floor(target);  // targets are exact multiples of ½
       vco_high = rising;
-      if (rising) {
-        ++vco_rises_since_sig;
-        if (!xor_pc) pfd = std::max(pfd - 1, -1);
-      }
+      if (rising && !xor_pc) pfd = std::max(pfd - 1, -1);
       const DriveMode before = mode;
       if (drive() != before) {
         restart(t_vco, target);
@@ -141,22 +150,19 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
       sig = e.rising;
       if (e.rising) {
         if (e.t >= 0.0) {
-          if (seen_sig_rise && vco_rises_since_sig != 1) {
-            ++result.cycle_slips;
-            if (result.first_slip_s < 0) result.first_slip_s = e.t;
-          }
+          double r = 0.0;
+          const double theta_now = theta_at(e.t - t_seg, r);
+          ++sig_rises;
+          count_slip(e.t, theta_now);
           if (xor_pc) {
-            double r = 0.0;
-            const double lag = Frac(-theta_at(e.t - t_seg, r));
+            const double lag = Frac(-theta_now);
             const double margin = 2 * kPi * std::min(lag, 0.5 - lag);
             result.min_phase_margin_rad = std::min(result.min_phase_margin_rad, margin);
             if ((lag <= 0.0 || lag >= 0.5) && result.first_phase_limit_s < 0) {
               result.first_phase_limit_s = e.t;
             }
           }
-          seen_sig_rise = true;
         }
-        vco_rises_since_sig = 0;
         if (!xor_pc) pfd = std::min(pfd + 1, 1);
       }
       if (drive() != mode) {

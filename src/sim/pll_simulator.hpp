@@ -36,8 +36,10 @@ struct PllRunResult {
   long events{0};          ///< encoder edges + VCO edges + ADC samples processed
   long encoder_edges{0};
   long vco_edges{0};
-  int cycle_slips{0};      ///< SIG periods in [0, t_end] holding other than one VCO rising edge
-  double first_slip_s{-1.0};        ///< first such period's end (−1: none)
+  /// Cycle slips in [0, t_end]: times the VCO's phase lost against SIG (counted at SIG rising
+  /// edges) moved a full cycle away from where it was locked (then re-centred by one cycle).
+  int cycle_slips{0};
+  double first_slip_s{-1.0};        ///< the first slip (−1: none)
   double first_phase_limit_s{-1.0}; ///< PC1: first SIG edge with the phase outside (0, π)
   double min_phase_margin_rad{0.0}; ///< PC1: min distance of the phase from 0 and π
   bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }

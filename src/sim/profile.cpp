@@ -90,6 +90,22 @@ Profile Profile::Table(std::string name, std::vector<std::pair<double, double>> 
   return p;
 }
 
+Profile Profile::WithDuration(Second duration) const {
+  switch (kind_) {
+    case Kind::kSquare:
+      return Square(MetresPerSecond(a_), MetresPerSecond(b_), Second(period_), duration);
+    case Kind::kTriangle:
+      return Triangle(MetresPerSecond(a_), MetresPerSecond(b_), Second(period_), duration);
+    case Kind::kChirp:
+      return Chirp(MetresPerSecond(a_), MetresPerSecond(b_), Hertz(f0_), Hertz(f1_), duration);
+    case Kind::kStep:
+      return Step(MetresPerSecond(a_), MetresPerSecond(b_), Second(f0_), duration);
+    case Kind::kTable:
+      return Table(name_, table_, duration);
+  }
+  return *this;
+}
+
 MetresPerSecond Profile::Speed(Second time) const {
   const double t = std::max(time.value(), 0.0);
   switch (kind_) {

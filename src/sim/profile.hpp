@@ -30,6 +30,10 @@ class Profile {
   static Profile Table(std::string name, std::vector<std::pair<double, double>> points,
                        Second duration);
 
+  /// The same profile run for another duration (square/triangle keep their period, a chirp
+  /// stretches its sweep, a table holds its last value).
+  Profile WithDuration(Second duration) const;
+
   /// r(t) in m/s; t < 0 gives r(0); the right limit at a discontinuity.
   MetresPerSecond Speed(Second t) const;
   /// r(t⁻): the left limit (differs from Speed only at a discontinuity).

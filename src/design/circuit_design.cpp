@@ -1,0 +1,77 @@
+#include "design/circuit_design.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "window/frequency_window.hpp"
+
+namespace tachopll {
+
+std::vector<Component> CircuitDesign::Components(const Spec& spec) const {
+  const std::string rser = spec.parts.resistor_series, cser = spec.parts.capacitor_series;
+  const double rtol = spec.parts.resistor_tolerance, ctol = spec.parts.capacitor_tolerance;
+  std::vector<Component> c;
+  c.push_back({"R1", vco.r1.value(), 0, "ohm", rser, rtol,
+               "VCO gain: sets the VCO_IN-controlled charging current (pin 11)"});
+  if (std::isfinite(vco.r2.value())) {
+    c.push_back({"R2", vco.r2.value(), 0, "ohm", rser, rtol,
+                 "VCO offset: the frequency at VCO_IN = 0 (pin 12)"});
+  }
+  c.push_back({"C1", vco.c1.value(), 0, "F", cser, ctol,
+               "VCO timing capacitor (pins 6-7): with R1 maps the speed range onto VCO_IN"});
+  c.push_back({"R3", filter.r3.value(), 0, "ohm", rser, rtol,
+               "loop filter series resistor: with C2 sets the loop bandwidth"});
+  if (filter.kind == LoopFilterKind::kLagLead) {
+    c.push_back({"R4", filter.r4.value(), 0, "ohm", rser, rtol,
+                 "loop filter zero (R4 + C2): sets the loop damping"});
+  }
+  c.push_back({"C2", filter.c2.value(), 0, "F", cser, ctol,
+               "loop filter capacitor: holds VCO_IN, attenuates the comparator ripple"});
+  for (size_t i = 0; i < filter.post.size(); ++i) {
+    c.push_back({fmt::format("R{}", 5 + 2 * i), filter.post[i].r.value(), 0, "ohm", rser, rtol,
+                 "post-filter resistor (outside the loop): more ripple attenuation"});
+    c.push_back({fmt::format("C{}", 3 + i), filter.post[i].c.value(), 0, "F", cser, ctol,
+                 "post-filter capacitor"});
+  }
+  if (readout == Readout::kPin10) {
+    c.push_back({"RS", rs.value(), 0, "ohm", rser, rtol,
+                 "demodulator (pin 10) load to VSS, as the datasheet requires"});
+  }
+  return c;
+}
+
+PllCircuit BuildCircuit(const Spec& spec, const CircuitDesign& d) {
+  PllCircuit c;
+  c.vdd = d.vdd;
+  c.vco = VcoCurve::Chip(d.chip->vco, d.vco, d.vdd);
+  const PhaseComparatorModel& pc = d.chip->phase_comparators.at(d.comparator);
+  c.comparator = pc.kind;
+  c.filter = d.filter;
+  // The datasheets give only a maximum 3-state leakage; the nominal run takes none and the
+  // tolerance analysis draws it up to that maximum, either sign.
+  c.pc2_leakage = Ampere(0.0);
+  c.demod_offset = d.readout == Readout::kPin10 ? d.chip->demodulator.Offset(d.vdd, d.rs) : Volt(0.0);
+  c.adc = {spec.adc.bits, spec.adc.vref, spec.adc.sample_rate};
+  c.calibration = d.calibration;
+  return c;
+}
+
+double LockedReadoutVoltage(const Spec& spec, const CircuitDesign& d, MetresPerSecond speed) {
+  const PllCircuit c = BuildCircuit(spec, d);
+  const double f = EncoderFrequency(spec, speed).value();
+  return std::max(c.vco.InputFor(f) - c.demod_offset.value(), 0.0);
+}
+
+Calibration TwoPointCalibration(const Spec& spec, const CircuitDesign& d) {
+  const double vmin = spec.motion.min_speed.value(), vmax = spec.motion.max_speed.value();
+  const double ua = vmin + 0.25 * (vmax - vmin), ub = vmin + 0.75 * (vmax - vmin);
+  const double va = LockedReadoutVoltage(spec, d, MetresPerSecond(ua));
+  const double vb = LockedReadoutVoltage(spec, d, MetresPerSecond(ub));
+  Calibration cal;
+  cal.speed_m_s_per_v = (ub - ua) / (vb - va);
+  cal.offset_v = va - ua / cal.speed_m_s_per_v;
+  return cal;
+}
+
+}  // namespace tachopll

@@ -1,0 +1,111 @@
+#include "report/sim_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "units/engineering_notation.hpp"
+
+namespace tachopll {
+
+std::string FormatDesignParts(const Spec& spec, const CircuitDesign& d) {
+  std::string out = fmt::format("design ({}): {} {} + {} loop filter, readout {}\n", d.method,
+                                d.chip->part, d.comparator,
+                                d.filter.kind == LoopFilterKind::kRc ? "RC" : "lag-lead",
+                                d.readout == Readout::kPin10 ? "pin 10 (demodulator output)"
+                                                             : "VCO_IN (pin 9) through a unity buffer");
+  for (const Component& c : d.Components(spec)) {
+    out += fmt::format("  {:<3} {:>9}  {}\n", c.ref,
+                       FormatSi(c.value, c.unit == "ohm" ? "\xCE\xA9" : "F"), c.role);
+  }
+  out += fmt::format("  calibration: speed = (V - {:.4f} V) x {:.5f} m/s per V\n",
+                     d.calibration.offset_v, d.calibration.speed_m_s_per_v);
+  return out;
+}
+
+std::string FormatSimulation(const Spec& spec, const std::vector<ScenarioResult>& runs) {
+  std::string out;
+  for (const ScenarioResult& r : runs) {
+    const Metrics& m = r.pll_method.metrics;
+    out += fmt::format("profile {} ({}; warm-up {:.3g} s)\n", r.profile, r.description, r.warmup_s);
+    out += fmt::format("  status: {}\n", r.pll.message);
+    out += fmt::format("  locked: {}{}\n", r.pll.locked() ? "yes" : "NO",
+                       r.pll.locked() ? ""
+                                      : fmt::format(" (first slip at {:.4g} s, first phase limit "
+                                                    "at {:.4g} s)",
+                                                    r.pll.first_slip_s, r.pll.first_phase_limit_s));
+    out += fmt::format(
+        "  correlation {:.5f}  mean relative error {:.5f} (pointwise {:.5f})  RMSE {:.5f} m/s  "
+        "max |e| {:.5f} m/s  lag {:.4f} s  effective bits {:.1f}\n",
+        m.correlation, m.mean_relative_error, m.mean_relative_error_pointwise, m.rmse_m_s,
+        m.max_abs_error_m_s, m.lag_s, m.effective_bits);
+    if (spec.robot.wheelbase) {
+      out += fmt::format(
+          "  dead-reckoning drift over the run (this wheel's error, the other exact): distance "
+          "{:+.4f} m, heading {:+.3f} deg, lateral {:+.4f} m\n",
+          r.drift.distance_error_m, r.drift.heading_drift_rad * 180 / kPi, r.drift.lateral_drift_m);
+    }
+  }
+  return out;
+}
+
+std::string SimulationCsv(const std::vector<ScenarioResult>& runs) {
+  std::string out = "profile,t_s,reference_m_s,true_m_s,vco_in_v,pin10_v,adc_code,pll_m_s\n";
+  for (const ScenarioResult& r : runs) {
+    for (size_t i = 0; i < r.pll.samples.size() && i < r.t.size(); ++i) {
+      const PllSample& s = r.pll.samples[i];
+      out += fmt::format("{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.6f}\n", r.profile, r.t[i],
+                         r.reference[i], r.truth[i], s.vco_in, s.pin10, s.code, s.speed);
+    }
+  }
+  return out;
+}
+
+std::vector<CompareRow> CompareRows(const std::vector<ScenarioResult>& runs) {
+  std::vector<CompareRow> rows;
+  for (const ScenarioResult& r : runs) {
+    rows.push_back({r.profile, "PLL", r.pll_method.holes, r.pll_method.metrics, r.pll.locked()});
+    for (const MethodResult& b : r.baselines) {
+      rows.push_back({r.profile, b.method, b.holes, b.metrics, true});
+    }
+  }
+  return rows;
+}
+
+std::string FormatCompare(const Spec& spec, const CircuitDesign& d,
+                          const std::vector<ScenarioResult>& runs) {
+  std::string out = FormatDesignParts(spec, d);
+  for (const ScenarioResult& r : runs) {
+    out += fmt::format("\n{} ({})\n", r.profile, r.description);
+    out += fmt::format("  {:<13} {:>5}  {:>11}  {:>9}  {:>10}  {:>10}  {:>8}  {}\n", "method",
+                       "holes", "correlation", "rel.error", "RMSE m/s", "max|e| m/s", "lag s",
+                       "locked");
+    for (const CompareRow& row : CompareRows({r})) {
+      out += fmt::format("  {:<13} {:>5}  {:>11.5f}  {:>9.5f}  {:>10.5f}  {:>10.5f}  {:>8.4f}  {}\n",
+                         row.method, row.holes, row.metrics.correlation,
+                         row.metrics.mean_relative_error, row.metrics.rmse_m_s,
+                         row.metrics.max_abs_error_m_s, row.metrics.lag_s,
+                         row.method == "PLL" ? (row.locked ? "yes" : "NO") : "-");
+    }
+  }
+  return out;
+}
+
+nlohmann::json CompareJson(const std::vector<ScenarioResult>& runs) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const CompareRow& r : CompareRows(runs)) {
+    rows.push_back({{"profile", r.profile},
+                    {"method", r.method},
+                    {"holes", r.holes},
+                    {"correlation", r.metrics.correlation},
+                    {"mean_relative_error", r.metrics.mean_relative_error},
+                    {"mean_relative_error_pointwise", r.metrics.mean_relative_error_pointwise},
+                    {"rmse_m_s", r.metrics.rmse_m_s},
+                    {"max_abs_error_m_s", r.metrics.max_abs_error_m_s},
+                    {"lag_s", r.metrics.lag_s},
+                    {"locked", r.locked}});
+  }
+  return {{"rows", rows}};
+}
+
+}  // namespace tachopll

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "design/circuit_design.hpp"
+#include "sim/scenario.hpp"
+
+namespace tachopll {
+
+/// The parts of a design, one line each ("R1 220 kΩ  VCO gain ...").
+std::string FormatDesignParts(const Spec& spec, const CircuitDesign& design);
+
+/// The metrics of a simulate run: one block per profile.
+std::string FormatSimulation(const Spec& spec, const std::vector<ScenarioResult>& runs);
+
+/// The time series of runs as CSV: profile,t_s,reference_m_s,true_m_s,vco_in_v,pin10_v,adc_code,
+/// pll_m_s — one row per ADC sample.
+std::string SimulationCsv(const std::vector<ScenarioResult>& runs);
+
+/// One row of the compare table.
+struct CompareRow {
+  std::string profile, method;
+  int holes{0};
+  Metrics metrics;
+  bool locked{true};
+};
+std::vector<CompareRow> CompareRows(const std::vector<ScenarioResult>& runs);
+
+/// The paper's table: per profile, the PLL with the spec's encoder against M (and T, M/T,
+/// tracking PLL) at each hole count.
+std::string FormatCompare(const Spec& spec, const CircuitDesign& design,
+                          const std::vector<ScenarioResult>& runs);
+nlohmann::json CompareJson(const std::vector<ScenarioResult>& runs);
+
+}  // namespace tachopll
