@@ -65,6 +65,7 @@ add_library(tachopll_core STATIC
   src/report/check_output.cpp
   src/report/sim_output.cpp
   src/report/file_output.cpp
+  src/report/spice_netlist.cpp
   src/cli/commands.cpp
   ${TACHOPLL_EMBEDDED})
 target_include_directories(tachopll_core PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -48,11 +48,14 @@ Metrics ComputeMetrics(const std::vector<double>& truth, const std::vector<doubl
   const long max_shift = std::min(static_cast<long>(max_lag_s / ts), static_cast<long>(n) / 4);
   std::vector<double> c(static_cast<size_t>(2 * max_shift + 1));
   for (long k = -max_shift; k <= max_shift; ++k) {
+    // Mean product over the overlap: a plain sum would favour small shifts (longer overlaps).
     double s = 0;
+    long count = 0;
     for (long i = std::max(0L, -k); i < static_cast<long>(n) && i + k < static_cast<long>(n); ++i) {
       s += (truth[static_cast<size_t>(i)] - mt) * (measured[static_cast<size_t>(i + k)] - mm);
+      ++count;
     }
-    c[static_cast<size_t>(k + max_shift)] = s;
+    c[static_cast<size_t>(k + max_shift)] = count ? s / static_cast<double>(count) : 0.0;
   }
   const size_t best = static_cast<size_t>(std::max_element(c.begin(), c.end()) - c.begin());
   double shift = static_cast<double>(best) - static_cast<double>(max_shift);

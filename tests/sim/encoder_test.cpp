@@ -1,0 +1,90 @@
+#include "sim/encoder.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+namespace tachopll {
+namespace {
+
+MotorTrajectory Constant(double speed, double t0, double t1) {
+  const Profile p = Profile::Step(MetresPerSecond(speed), MetresPerSecond(speed), Second(0), Second(t1));
+  return MotorTrajectory::Simulate(MotorSpec{Hertz(1.0), 0.7}, p, Second(t0), Second(t1), Second(1e-3));
+}
+
+EncoderModel Model(int holes, double duty) {
+  EncoderModel e;
+  e.holes = holes;
+  e.wheel_diameter_m = 0.185;
+  e.duty_cycle = duty;
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("At constant speed the edges are exactly periodic: rising at k/f, falling at (k + duty)/f") {
+  const EncoderModel e = Model(38, 0.4);
+  const double v = 1.0, f = v * e.CyclesPerMetre();  // 65.382 Hz
+  const std::vector<EncoderEdge> edges = e.Edges(Constant(v, -1, 2), Second(0), Second(2));
+  // s(0) = 0, so cycle k starts at t = k/f; [0, 2) holds ⌈2f⌉ rising edges.
+  int rises = 0;
+  for (const EncoderEdge& x : edges) {
+    const double k = x.t * f - (x.rising ? 0.0 : 0.4);
+    CHECK(std::abs(k - std::round(k)) < 1e-9);
+    rises += x.rising;
+  }
+  CHECK(rises == static_cast<int>(std::ceil(2 * f)));
+  for (size_t i = 1; i < edges.size(); ++i) CHECK(edges[i].rising != edges[i - 1].rising);
+}
+
+TEST_CASE("Edge windows are half-open and conserve edges") {
+  const EncoderModel e = Model(38, 0.5);
+  const MotorTrajectory m = Constant(0.7, -1, 3);
+  const auto all = e.Edges(m, Second(0), Second(3));
+  const auto a = e.Edges(m, Second(0), Second(1.3));
+  const auto b = e.Edges(m, Second(1.3), Second(3));
+  CHECK(a.size() + b.size() == all.size());
+}
+
+TEST_CASE("A wheel that stops and rolls back crosses the same holes the other way") {
+  // Speed from 0.5 m/s to −0.2 m/s through an overshooting motor: s rises, then falls.
+  const Profile p = Profile::Table("back", {{0, 0.5}, {1, 0.5}, {1.5, 0.0}, {4, 0.0}}, Second(4));
+  const MotorTrajectory m = MotorTrajectory::Simulate(MotorSpec{Hertz(1.0), 0.2}, p, Second(0), Second(4), Second(1e-3));
+  const EncoderModel e = Model(100, 0.5);
+  const auto edges = e.Edges(m, Second(0), Second(4));
+  bool rolled_back = false;
+  double travelled = 0;  // ∫|u| dt: the distance in both directions
+  for (double t = 0; t < 4; t += 1e-4) {
+    rolled_back |= m.Speed(Second(t)).value() < 0;
+    travelled += std::abs(m.Speed(Second(t)).value()) * 1e-4;
+  }
+  REQUIRE(rolled_back);
+  // Two edges per cycle travelled, whichever the direction; the wave still alternates.
+  CHECK(static_cast<double>(edges.size()) / 2 == Approx(travelled * e.CyclesPerMetre()).margin(2.0));
+  for (size_t i = 1; i < edges.size(); ++i) CHECK(edges[i].rising != edges[i - 1].rising);
+}
+
+TEST_CASE("Hole errors and jitter are seeded and deterministic") {
+  EncoderModel e = Model(38, 0.5);
+  e.hole_position_error_rad = 0.005;
+  e.edge_jitter_s = 20e-6;
+  e.seed = 7;
+  const MotorTrajectory m = Constant(1.0, -1, 2);
+  const auto a = e.Edges(m, Second(0), Second(2));
+  const auto b = e.Edges(m, Second(0), Second(2));
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) CHECK(a[i].t == b[i].t);
+  e.seed = 8;
+  const auto c = e.Edges(m, Second(0), Second(2));
+  CHECK(c[3].t != a[3].t);
+  // The hole pattern repeats every encoder turn (38 cycles): errors are per hole, not per edge.
+  e.edge_jitter_s = 0;
+  const auto d = e.Edges(m, Second(0), Second(2));
+  const double f = e.CyclesPerMetre();
+  std::vector<double> offset;
+  for (const EncoderEdge& x : d) if (x.rising) offset.push_back(x.t * f - std::round(x.t * f));
+  REQUIRE(offset.size() > 80);
+  CHECK(offset[3] == Approx(offset[3 + 38]).margin(1e-9));
+  CHECK(offset[3] != Approx(offset[4]).margin(1e-6));
+}
+
+}  // namespace tachopll

@@ -1,0 +1,115 @@
+#include "sim/pll_simulator.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "sim/metrics.hpp"
+#include "sim/scenario.hpp"
+#include "sim/sim_test_support.hpp"
+
+namespace tachopll {
+namespace {
+
+// Issue #4's step: 0.2 → 1.2 m/s at t = 1 s through the motor response, Pioneer wheel, 38 holes.
+ScenarioResult KnownAnswerStep(double motor_fn_hz) {
+  Spec s = test::PioneerSpec();
+  s.adc.sample_rate = Hertz(20000);
+  s.motor.natural_frequency = Hertz(motor_fn_hz);
+  s.motor.damping_ratio = 0.7;
+  const Profile p = Profile::Step(MetresPerSecond(0.2), MetresPerSecond(1.2), Second(1.0), Second(5.0));
+  return RunScenario(s, test::KnownAnswerCircuit(20000), p, ScenarioOptions{});
+}
+
+std::vector<double> Speeds(const PllRunResult& r) {
+  std::vector<double> v;
+  for (const PllSample& s : r.samples) v.push_back(s.speed);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("Known answer (ngspice): with a 2 Hz motor the PC1 loop loses lock at ~1.22 s") {
+  // ngspice, converged step: the XOR phase passes its limit at ≈ 1.22 s and the reading sticks
+  // near 0.72 m/s (the XOR averages VDD/2 once the frequencies differ).
+  const ScenarioResult r = KnownAnswerStep(2.0);
+  CHECK_FALSE(r.pll.locked());
+  CHECK(r.pll.first_phase_limit_s == Approx(1.22).margin(0.01));
+  const std::vector<double> v = test::MovingAverage(Speeds(r.pll), 2000);  // 0.1 s average
+  for (double t : {2.5, 3.5, 4.5}) {
+    INFO(t);
+    CHECK(v[static_cast<size_t>(t * 20000)] == Approx(0.72).margin(0.05));
+  }
+}
+
+TEST_CASE("Known answer (ngspice): with a 1 Hz motor it holds lock and settles to 2 % in ~0.93 s") {
+  const ScenarioResult r = KnownAnswerStep(1.0);
+  CHECK(r.pll.locked());
+  CHECK(r.pll.cycle_slips == 0);
+  // Settling of the cycle-averaged reading (one ripple period at 1.2 m/s: 2·f_e = 157 Hz).
+  const int width = static_cast<int>(std::round(20000 / (2 * 1.2 * 38 / (kPi * 0.185))));
+  const std::vector<double> avg = test::MovingAverage(Speeds(r.pll), width);
+  std::vector<double> t;
+  for (const PllSample& s : r.pll.samples) t.push_back(s.t);
+  CHECK(SettlingTime(t, avg, 1.0, 1.2, 0.02) == Approx(0.93).margin(0.02));
+}
+
+TEST_CASE("Locked at a constant frequency, VCO_IN sits where the VCO runs at the input") {
+  for (PhaseComparatorKind pc : {PhaseComparatorKind::kXor, PhaseComparatorKind::kPfd}) {
+    PllCircuit c = test::KnownAnswerCircuit();
+    c.comparator = pc;
+    if (pc == PhaseComparatorKind::kPfd) {
+      c.filter.kind = LoopFilterKind::kLagLead;
+      c.filter.r3 = Ohm(68e3);
+      c.filter.r4 = Ohm(27e3);
+      c.filter.c2 = Farad(2.7e-6);
+    }
+    const double f = 40.0;
+    std::vector<EncoderEdge> edges;
+    for (int k = -400; k < 400; ++k) {
+      edges.push_back({k / f, true});
+      edges.push_back({(k + 0.5) / f, false});
+    }
+    PllRunOptions o;
+    o.t_begin = Second(-9.0);
+    o.t_end = Second(5.0);
+    o.initial_frequency_hz = 35.0;  // starts off-frequency: must pull in
+    const PllRunResult r = PllSimulator(c).Run(edges, o);
+    INFO(static_cast<int>(pc));
+    REQUIRE(r.status == SimulationStatus::kReachedEnd);
+    CHECK(r.locked());
+    // Edge conservation: every encoder edge in [t_begin, t_end] is seen exactly once.
+    long expected = 0;
+    for (const EncoderEdge& e : edges) expected += e.t >= -9.0 && e.t <= 5.0;
+    CHECK(r.encoder_edges == expected);
+    // PC2 locks at zero phase: VCO_IN exactly at f⁻¹(40 Hz); PC1 ripples around it (2f at RC).
+    const double v_lock = (f - 4.904) / 16.346;
+    double mean = 0;
+    for (const PllSample& s : r.samples) mean += s.vco_in;
+    mean /= static_cast<double>(r.samples.size());
+    CHECK(mean == Approx(v_lock).margin(pc == PhaseComparatorKind::kPfd ? 1e-6 : 0.02));
+  }
+}
+
+TEST_CASE("Runs are deterministic") {
+  const ScenarioResult a = KnownAnswerStep(1.0);
+  const ScenarioResult b = KnownAnswerStep(1.0);
+  REQUIRE(a.pll.samples.size() == b.pll.samples.size());
+  for (size_t i = 0; i < a.pll.samples.size(); i += 997) CHECK(a.pll.samples[i].vco_in == b.pll.samples[i].vco_in);
+  CHECK(a.pll.events == b.pll.events);
+}
+
+TEST_CASE("The bound on work stops a run with a reason") {
+  PllCircuit c = test::KnownAnswerCircuit();
+  std::vector<EncoderEdge> edges;
+  for (int k = 0; k < 1000; ++k) edges.push_back({k / 40.0, k % 2 == 0});
+  PllRunOptions o;
+  o.t_begin = Second(-1);
+  o.t_end = Second(10);
+  o.initial_frequency_hz = 20;
+  o.max_events = 100;
+  const PllRunResult r = PllSimulator(c).Run(edges, o);
+  CHECK(r.status == SimulationStatus::kFailed);
+  CHECK_THAT(r.message, Catch::Contains("bound on work"));
+}
+
+}  // namespace tachopll
