@@ -61,16 +61,22 @@ add_library(tachopll_core STATIC
   src/design/hand_design.cpp
   src/design/front_end.cpp
   src/design/design_file.cpp
+  src/design/loop_analysis.cpp
+  src/design/evaluator.cpp
+  src/design/monte_carlo.cpp
+  src/design/designer.cpp
   src/design/nlopt_minimizer.cpp
   src/report/check_output.cpp
   src/report/sim_output.cpp
   src/report/file_output.cpp
   src/report/spice_netlist.cpp
+  src/report/design_output.cpp
   src/cli/commands.cpp
   ${TACHOPLL_EMBEDDED})
 target_include_directories(tachopll_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)
 target_link_libraries(tachopll_core PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen
-                                           NLopt::nlopt)
+                                           NLopt::nlopt Threads::Threads)
 target_compile_definitions(tachopll_core PRIVATE TACHOPLL_VERSION="${PROJECT_VERSION}")
 
 add_executable(tachopll src/cli/main.cpp)
@@ -83,3 +89,6 @@ if(TACHOPLL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+add_executable(sim_bench bench/sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE tachopll_core)

@@ -3,11 +3,17 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 
 #include "chips/chip_library.hpp"
 #include "design/design_file.hpp"
+#include "design/designer.hpp"
+#include "report/design_output.hpp"
+#include "report/spice_netlist.hpp"
+#include "sim/motor_response.hpp"
 #include "design/front_end.hpp"
 #include "design/spec_check.hpp"
 #include "report/check_output.hpp"
@@ -42,8 +48,26 @@ constexpr const char* kUsage =
     "\n"
     "  tachopll --help | --version | <command> --help\n"
     "\n"
-    "design (PRODUCT.md) is not part of this build yet; simulate and compare run the datasheet-\n"
-    "procedure design of a spec.\n";
+    "  design SPEC [--out DIR] [--seed N] [--builds N]\n"
+    "                           optimise the parts, snap to E-series, validate by simulation and\n"
+    "                           tolerance analysis, write design.json, report.md, bom.csv,\n"
+    "                           netlist.cir (exit 0 meets the spec, 1 infeasible or fails)\n";
+
+constexpr const char* kDesignUsage =
+    "usage: tachopll design SPEC [--out DIR] [--seed N] [--builds N]\n"
+    "\n"
+    "Checks the spec, optimises R1, C1, the loop filter (and a post-filter) for each topology\n"
+    "(PC1 + RC as in the paper, PC1 + RC + post-filter, PC2 + lag-lead + post-filter) with NLopt\n"
+    "in log-space (DIRECT-L then BOBYQA) against the transient simulation of the validation\n"
+    "profiles, snaps every part jointly to the spec's E-series, compares with the datasheet\n"
+    "procedure, runs a Monte Carlo tolerance analysis and writes the outputs into DIR\n"
+    "(default reports/<spec file stem>/).\n"
+    "\n"
+    "  --out DIR    output directory\n"
+    "  --seed N     encoder errors and Monte Carlo draws (default 42)\n"
+    "  --builds N   Monte Carlo builds (default 1000)\n"
+    "\n"
+    "exit: 0 the design meets the spec, 1 infeasible or fails validation, 2 bad input\n";
 
 constexpr const char* kSimulateUsage =
     "usage: tachopll simulate SPEC_OR_DESIGN [--profile NAME|FILE.csv] [--duration S] [--csv OUT]\n"
@@ -288,6 +312,78 @@ ExitStatus RunCompare(const std::vector<std::string>& args, std::ostream& out) {
   return ExitStatus::kSuccess;
 }
 
+ExitStatus RunDesignCommand(const std::vector<std::string>& args, std::ostream& out) {
+  std::string path, out_dir;
+  DesignOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      out << kDesignUsage;
+      return ExitStatus::kSuccess;
+    } else if (a == "--out") {
+      out_dir = OptionValue(args, i);
+    } else if (a == "--seed") {
+      options.seed = static_cast<std::uint64_t>(ParseNumberOption(a, OptionValue(args, i), -1.0, 1e18));
+    } else if (a == "--builds") {
+      options.monte_carlo_builds = static_cast<int>(ParseNumberOption(a, OptionValue(args, i), -1.0, 1e6));
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError(fmt::format("design: unknown option '{}'", a));
+    } else if (path.empty()) {
+      path = a;
+    } else {
+      throw UsageError("design: give one SPEC");
+    }
+  }
+  if (path.empty()) throw UsageError("design: give a SPEC");
+  const Spec spec = LoadSpecFile(path);
+  if (out_dir.empty()) out_dir = "reports/" + std::filesystem::path(path).stem().string();
+  const DesignResult result = RunDesign(spec, path, ChipLibrary::Builtin(), options);
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json spec_json = nlohmann::json::parse(text.str());
+  std::vector<ScenarioResult> runs;
+  std::string netlist;
+  if (result.feasible) {
+    const CircuitDesign& d = result.chosen.snapped;
+    runs = ValidationRuns(spec, d, options.seed);
+    // The netlist's stimulus: the first seconds of the square profile, from the locked state.
+    const Profile square = NamedProfile("square", spec, result.check.window);
+    const double t_end = std::min(square.duration().value(), 3.0);
+    const MotorTrajectory m = MotorTrajectory::Simulate(spec.motor, square, Second(-1.0), Second(t_end), Second(1e-3));
+    const EncoderModel e = EncoderModel::FromSpec(spec, options.seed);
+    SpiceRun run;
+    run.title = fmt::format("{}: {} {}", spec.name, d.chip->part, TopologyName(result.chosen.topology));
+    run.edges = e.Edges(m, Second(-1.0), Second(t_end));
+    run.t_begin = -1.0;
+    run.t_end = t_end;
+    const PllCircuit circuit = BuildCircuit(spec, d);
+    const double f0 = square.Speed(Second(0.0)).value() * e.CyclesPerMetre();
+    run.initial_vco_in = circuit.vco.InputFor(f0);
+    size_t first = 0;
+    while (first < run.edges.size() && !run.edges[first].rising) ++first;
+    const double lag = circuit.comparator == PhaseComparatorKind::kXor
+                           ? std::clamp(run.initial_vco_in / (2 * d.vdd.value()), 0.02, 0.48)
+                           : 1e-3;
+    run.initial_theta = first < run.edges.size() ? -(run.edges[first].t + 1.0) * f0 - lag : 0.0;
+    run.max_step = std::min(1e-5, 0.01 / std::max(f0, 1.0));
+    run.output_file = "netlist.out";
+    netlist = SpiceNetlist(circuit, run);
+  }
+  // Every output is rendered before the first is written, and each is written atomically.
+  std::vector<std::pair<std::string, std::string>> files;
+  files.emplace_back("design.json", DesignJson(result, spec_json, runs).dump(2) + "\n");
+  if (result.feasible) {
+    files.emplace_back("report.md", ReportMarkdown(result, runs));
+    files.emplace_back("bom.csv", BomCsv(result));
+    files.emplace_back("netlist.cir", netlist);
+  }
+  std::filesystem::create_directories(out_dir);
+  for (const auto& [name, content] : files) WriteFileAtomically(out_dir + "/" + name, content);
+  out << DesignSummary(result, out_dir);
+  return result.meets_spec ? ExitStatus::kSuccess : ExitStatus::kFailure;
+}
+
 }  // namespace
 
 ExitStatus Run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -305,9 +401,7 @@ ExitStatus Run(const std::vector<std::string>& args, std::ostream& out, std::ost
   if (command == "check") return RunCheck(rest, out, err);
   if (command == "simulate") return RunSimulate(rest, out);
   if (command == "compare") return RunCompare(rest, out);
-  if (command == "design") {
-    throw UsageError("'design' is not part of this build yet (check, simulate and compare are)");
-  }
+  if (command == "design") return RunDesignCommand(rest, out);
   throw UsageError(fmt::format("unknown command '{}'", command));
 }
 

@@ -65,9 +65,9 @@ const char* ResultText(nlopt::result r) {
 }
 
 nlopt::result RunStage(const std::string& algorithm, int max_evaluations, double tolerance,
-                       unsigned seed, Context& ctx, std::vector<double>& x,
+                       const MinimizerOptions& options, Context& ctx, std::vector<double>& x,
                        const std::vector<double>& lower, const std::vector<double>& upper) {
-  nlopt::srand(seed);
+  if (options.seed_each_stage) nlopt::srand(options.seed);
   nlopt::opt opt(algorithm.c_str(), static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
@@ -86,6 +86,8 @@ nlopt::result RunStage(const std::string& algorithm, int max_evaluations, double
 }
 
 }  // namespace
+
+void SeedMinimizer(unsigned seed) { nlopt::srand(seed); }
 
 std::string MinimizationSummary::BriefReport() const {
   const char* t = termination == TerminationType::kConverged         ? "CONVERGED"
@@ -111,13 +113,13 @@ MinimizationSummary Minimize(const Objective& objective, std::vector<double> x0,
   std::vector<double> x = x0;
   if (!options.global_algorithm.empty()) {
     last = RunStage(options.global_algorithm, options.global_max_evaluations,
-                    options.relative_tolerance, options.seed, ctx, x, lower, upper);
+                    options.relative_tolerance, options, ctx, x, lower, upper);
     messages.push_back(fmt::format("{}: {}", options.global_algorithm, ResultText(last)));
     x = ctx.best_x;
   }
   if (!ctx.error && !options.local_algorithm.empty()) {
     last = RunStage(options.local_algorithm, options.local_max_evaluations,
-                    options.relative_tolerance, options.seed, ctx, x, lower, upper);
+                    options.relative_tolerance, options, ctx, x, lower, upper);
     messages.push_back(fmt::format("{}: {}", options.local_algorithm, ResultText(last)));
   }
   if (ctx.error) std::rethrow_exception(ctx.error);

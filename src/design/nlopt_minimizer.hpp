@@ -14,6 +14,10 @@ struct MinimizerOptions {
   int local_max_evaluations{1500};
   double relative_tolerance{1e-9};  ///< on x and on f, for the local stage.
   unsigned seed{42};                ///< nlopt::srand before each stage: same inputs, same answer.
+  /// Seed NLopt's (process-wide) generator before each stage. Turn off when several
+  /// minimisations run in parallel threads with deterministic algorithms (DIRECT, BOBYQA), which
+  /// draw no random numbers: the shared generator must not be touched from two threads.
+  bool seed_each_stage{true};
 };
 
 enum class TerminationType {
@@ -38,6 +42,9 @@ struct MinimizationSummary {
 };
 
 using Objective = std::function<double(const std::vector<double>&)>;
+
+/// Seeds NLopt's process-wide random generator (for stochastic algorithms such as CRS2).
+void SeedMinimizer(unsigned seed);
 
 /// Minimises `objective` over the box [lower, upper] starting at `x0`. NLopt lives only in this
 /// function's .cpp; an exception thrown by the objective stops the run and is rethrown.

@@ -28,6 +28,7 @@ LoopFilterModel::LoopFilterModel(const LoopFilterParts& parts, Volt vdd, Ampere 
     throw std::invalid_argument("at most 3 post-filter sections");
   }
   n_ = 1 + static_cast<int>(parts.post.size());
+  read_c2_ = parts.read_c2_node;
   const double r3 = parts.r3.value();
   const double r4 = parts.kind == LoopFilterKind::kLagLead ? parts.r4.value() : 0.0;
   const double c2 = parts.c2.value();
@@ -63,7 +64,9 @@ LoopFilterModel::LoopFilterModel(const LoopFilterParts& parts, Volt vdd, Ampere 
     for (int k = 1; k < n_; ++k) {
       const double tau = taus[static_cast<size_t>(k)];
       a(k, k) = -1.0 / tau;
-      if (k == 1) {
+      if (k == 1 && parts.read_c2_node) {
+        a(k, 0) += 1.0 / tau;
+      } else if (k == 1) {
         for (int j = 0; j < n_; ++j) a(k, j) += c(j) / tau;
         b(k) = d / tau;
       } else {
@@ -170,7 +173,8 @@ double LoopFilterModel::VcoIn(const Vector& x, DriveMode mode) const {
 }
 
 double LoopFilterModel::Output(const Vector& x, DriveMode mode) const {
-  return n_ > 1 ? x(n_ - 1) : VcoIn(x, mode);
+  if (n_ > 1) return x(n_ - 1);
+  return read_c2_ ? x(0) : VcoIn(x, mode);
 }
 
 }  // namespace tachopll

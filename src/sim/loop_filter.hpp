@@ -58,7 +58,7 @@ class LoopFilterModel {
   Segment Begin(const Vector& x0, DriveMode mode) const;
   /// VCO_IN for state x in `mode`.
   double VcoIn(const Vector& x, DriveMode mode) const;
-  /// The last post section's output (or VCO_IN without a post-filter).
+  /// The last post section's output (or VCO_IN, or the C2 node when read there, without one).
   double Output(const Vector& x, DriveMode mode) const;
 
  private:
@@ -71,6 +71,7 @@ class LoopFilterModel {
     double d{0.0};
   };
   int n_{1};
+  bool read_c2_{false};
   std::array<Mode, 3> modes_;
 };
 

@@ -44,23 +44,38 @@ Metrics ComputeMetrics(const std::vector<double>& truth, const std::vector<doubl
   m.effective_bits = m.rmse_m_s > 0 && *hi > *lo
                          ? std::log2((*hi - *lo) / (m.rmse_m_s * std::sqrt(12.0)))
                          : 0.0;
-  // Lag: the shift k (samples) maximising Σ (t_i − m_t)(m_{i+k} − m_m), refined by a parabola.
+  // Lag: the shift k (samples) maximising the mean of (t_i − m_t)(m_{i+k} − m_m) over the
+  // overlap (a plain sum would favour small shifts), refined by a parabola. Searched coarse to
+  // fine (every 4th shift, then around the best) since the correlation peak is broad.
   const long max_shift = std::min(static_cast<long>(max_lag_s / ts), static_cast<long>(n) / 4);
-  std::vector<double> c(static_cast<size_t>(2 * max_shift + 1));
-  for (long k = -max_shift; k <= max_shift; ++k) {
-    // Mean product over the overlap: a plain sum would favour small shifts (longer overlaps).
+  auto correlation = [&](long k) {
     double s = 0;
     long count = 0;
     for (long i = std::max(0L, -k); i < static_cast<long>(n) && i + k < static_cast<long>(n); ++i) {
       s += (truth[static_cast<size_t>(i)] - mt) * (measured[static_cast<size_t>(i + k)] - mm);
       ++count;
     }
-    c[static_cast<size_t>(k + max_shift)] = count ? s / static_cast<double>(count) : 0.0;
+    return count ? s / static_cast<double>(count) : 0.0;
+  };
+  long best = 0;
+  double best_c = correlation(0);
+  for (long k = -max_shift; k <= max_shift; k += 4) {
+    const double ck = correlation(k);
+    if (ck > best_c) {
+      best_c = ck;
+      best = k;
+    }
   }
-  const size_t best = static_cast<size_t>(std::max_element(c.begin(), c.end()) - c.begin());
-  double shift = static_cast<double>(best) - static_cast<double>(max_shift);
-  if (best > 0 && best + 1 < c.size()) {
-    const double y0 = c[best - 1], y1 = c[best], y2 = c[best + 1];
+  for (long k = std::max(-max_shift, best - 4); k <= std::min(max_shift, best + 4); ++k) {
+    const double ck = correlation(k);
+    if (ck > best_c) {
+      best_c = ck;
+      best = k;
+    }
+  }
+  double shift = static_cast<double>(best);
+  if (best > -max_shift && best < max_shift) {
+    const double y0 = correlation(best - 1), y1 = best_c, y2 = correlation(best + 1);
     const double denom = y0 - 2 * y1 + y2;
     if (denom < 0) shift += 0.5 * (y0 - y2) / denom;
   }

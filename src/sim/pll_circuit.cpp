@@ -1,6 +1,7 @@
 #include "sim/pll_circuit.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tachopll {
 
@@ -18,19 +19,33 @@ VcoCurve VcoCurve::Chip(const VcoLaw& law, const VcoParts& parts, Volt vdd) {
   c.law = &law;
   c.parts = parts;
   c.vdd = vdd;
+  const VcoCoefficients k = law.CoefficientsAt(vdd);
+  if (std::isfinite(parts.r1.value())) {
+    const double rc = (parts.r1 + k.ron1).value() * (parts.c1 + k.cp1).value();
+    c.a_ = k.alpha_per_v / rc;
+    c.b_ = k.beta / rc;
+  }
+  if (std::isfinite(parts.r2.value())) {
+    c.off_ = k.k2 / ((parts.r2 + k.ron2).value() * (parts.c1 + k.cp2).value());
+  }
+  c.td2_ = 2.0 * k.td.value();
   return c;
 }
 
 double VcoCurve::FrequencyHz(double v) const {
   const double x = std::clamp(v, 0.0, vdd.value());
   if (linear) return f0_hz + gain_hz_per_v * x;
-  return law->Frequency(Volt(x), parts, vdd).value();
+  const double g = std::max(a_ * x - b_, 0.0) + off_;
+  return g / (1.0 + td2_ * g);
 }
 
 double VcoCurve::GainHzPerV(double v) const {
   if (v < 0.0 || v > vdd.value()) return 0.0;
   if (linear) return gain_hz_per_v;
-  return law->Gain(Volt(v), parts, vdd).value();
+  if (a_ * v - b_ <= 0.0) return 0.0;
+  const double g = a_ * v - b_ + off_;
+  const double q = 1.0 + td2_ * g;
+  return a_ / (q * q);
 }
 
 double VcoCurve::InputFor(double f_hz) const {

@@ -18,6 +18,9 @@ struct VcoCurve {
   Volt vdd{5.0};
   double f0_hz{0.0};           ///< linear law: f at V = 0 (Hz)
   double gain_hz_per_v{0.0};   ///< linear law: K (Hz/V)
+  /// The chip law reduced to its parts and supply (set by Chip()): g(V) = max(a·V − b, 0) + off,
+  /// f = g/(1 + td2·g). Evaluating it needs no table look-up.
+  double a_{0.0}, b_{0.0}, off_{0.0}, td2_{0.0};
 
   static VcoCurve Linear(double f0_hz, double gain_hz_per_v, Volt vdd);
   static VcoCurve Chip(const VcoLaw& law, const VcoParts& parts, Volt vdd);
@@ -48,6 +51,9 @@ struct LoopFilterParts {
   Ohm r4{0.0};  ///< 0 for kRc.
   Farad c2{1e-6};
   std::vector<PostFilterStage> post;  ///< buffered first-order sections, in signal order.
+  /// Read the C2 node (between R4 and C2) instead of VCO_IN: the reading then carries none of
+  /// the R4·i pulses of the comparator (lag-lead only).
+  bool read_c2_node{false};
 };
 
 /// speed = (V_adc − offset_v)·speed_per_volt.

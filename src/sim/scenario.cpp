@@ -47,7 +47,7 @@ ScenarioResult RunScenario(const Spec& spec, const PllCircuit& circuit, const Pr
     r.truth.push_back(motion.Speed(Second(t)).value());
   }
   const double threshold = spec.motion.min_speed.value();
-  const double max_lag = std::min(2.0, duration / 4);
+  const double max_lag = std::min(1.0, duration / 4);
 
   if (options.pll) {
     const std::vector<EncoderEdge> edges = encoder.Edges(motion, Second(t_begin), Second(duration));

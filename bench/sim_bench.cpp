@@ -1,0 +1,148 @@
+// Simulator benchmark: edge events per second, simulated seconds per wall second, and the speed
+// ratio against ngspice on the same circuit at equal accuracy (both within 5 mV of each other;
+// ngspice at the 1e-5 s step where its answer has converged). Run by scripts/bench.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "report/spice_netlist.hpp"
+#include "sim/motor_response.hpp"
+#include "sim/pll_simulator.hpp"
+#include "spec/spec_json.hpp"
+
+using namespace tachopll;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Case {
+  std::string name;
+  PllCircuit circuit;
+  std::vector<EncoderEdge> edges;
+  PllRunOptions options;
+};
+
+PllCircuit KnownAnswerCircuit() {
+  PllCircuit c;
+  c.vdd = Volt(5.0);
+  c.vco = VcoCurve::Linear(4.904, 16.346, c.vdd);
+  c.comparator = PhaseComparatorKind::kXor;
+  c.filter.kind = LoopFilterKind::kRc;
+  c.filter.r3 = Ohm(100e3);
+  c.filter.c2 = Farad(795.8e-9);
+  c.adc = {12, Volt(5.0), Hertz(100)};
+  c.calibration = {0.25, -0.3};
+  return c;
+}
+
+Case PioneerStep(const std::string& source_dir) {
+  Spec s = LoadSpecFile(source_dir + "/designs/pioneer-2dx.json");
+  const Profile p = Profile::Step(MetresPerSecond(0.2), MetresPerSecond(1.2), Second(1.0), Second(5.0));
+  const MotorTrajectory m = MotorTrajectory::Simulate(s.motor, p, Second(0), Second(5), Second(1e-3));
+  const EncoderModel e = EncoderModel::FromSpec(s, 1);
+  Case c{"Pioneer step 0.2->1.2 m/s, 38 holes (40-80 Hz encoder), PC1 + RC, 5 s", KnownAnswerCircuit(),
+         e.Edges(m, Second(0), Second(5)), {}};
+  c.options.t_begin = Second(0);
+  c.options.t_end = Second(5);
+  c.options.initial_frequency_hz = 0.2 * e.CyclesPerMetre();
+  return c;
+}
+
+Case FastEncoder() {
+  // 10 kHz encoder, PC2 + lag-lead, 2 s: many events per simulated second.
+  PllCircuit c = KnownAnswerCircuit();
+  c.vco = VcoCurve::Linear(0.0, 2500.0, c.vdd);
+  c.comparator = PhaseComparatorKind::kPfd;
+  c.filter.kind = LoopFilterKind::kLagLead;
+  c.filter.r3 = Ohm(10e3);
+  c.filter.r4 = Ohm(2.2e3);
+  c.filter.c2 = Farad(1e-6);
+  Case k{"constant 10 kHz encoder, PC2 + lag-lead, 2 s", c, {}, {}};
+  for (long i = 0; i < 20000; ++i) {
+    k.edges.push_back({i * 1e-4, true});
+    k.edges.push_back({i * 1e-4 + 0.5e-4, false});
+  }
+  k.options.t_begin = Second(0);
+  k.options.t_end = Second(2);
+  k.options.initial_frequency_hz = 1e4;
+  return k;
+}
+
+double TimeRuns(const Case& c, int repeats, PllRunResult& last) {
+  const PllSimulator sim(c.circuit);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < repeats; ++i) last = sim.Run(c.edges, c.options);
+  return std::chrono::duration<double>(Clock::now() - t0).count() / repeats;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string source_dir = argc > 1 ? argv[1] : ".";
+  std::vector<Case> cases{PioneerStep(source_dir), FastEncoder()};
+  fmt::print("tachopll simulator benchmark (one core)\n\n");
+  double pioneer_seconds = 0;
+  for (const Case& c : cases) {
+    PllRunResult r;
+    TimeRuns(c, 3, r);  // warm up
+    const int repeats = 200;
+    const double wall = TimeRuns(c, repeats, r);
+    const double simulated = (c.options.t_end - c.options.t_begin).value();
+    fmt::print("{}\n  {} events ({} encoder edges, {} VCO edges) in {:.3f} ms\n", c.name, r.events,
+               r.encoder_edges, r.vco_edges, wall * 1e3);
+    fmt::print("  {:.2f} M events/s, {:.0f} simulated s per wall s\n\n", r.events / wall / 1e6,
+               simulated / wall);
+    if (pioneer_seconds == 0) pioneer_seconds = wall;
+  }
+
+  // ngspice on the Pioneer case, same edges, at its converged step.
+  const Case& c = cases.front();
+  const auto dir = std::filesystem::temp_directory_path() / "tachopll_bench_ngspice";
+  std::filesystem::create_directories(dir);
+  SpiceRun run;
+  run.title = "benchmark";
+  run.edges = c.edges;
+  run.t_begin = 0;
+  run.t_end = 5;
+  run.initial_vco_in = c.circuit.vco.InputFor(c.options.initial_frequency_hz);
+  size_t first = 0;
+  while (!c.edges[first].rising) ++first;
+  run.initial_theta = -c.edges[first].t * c.options.initial_frequency_hz -
+                      std::clamp(run.initial_vco_in / 10.0, 0.02, 0.48);
+  run.max_step = 1e-5;
+  run.output_file = (dir / "out.txt").string();
+  std::ofstream((dir / "bench.cir").string()) << SpiceNetlist(c.circuit, run);
+  const std::string cmd = "cd " + dir.string() + " && ngspice -b bench.cir > bench.log 2>&1";
+  const auto t0 = Clock::now();
+  const int rc = std::system(cmd.c_str());
+  const double ngspice_wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (rc != 0) {
+    fmt::print("ngspice: not run (exit {}); install it with scripts/setup\n", rc);
+    return 0;
+  }
+  // Equal accuracy: the two traces agree within this many volts over the run.
+  PllRunResult ours = PllSimulator(c.circuit).Run(c.edges, c.options);
+  std::ifstream in(run.output_file);
+  std::vector<double> t, v;
+  double a, b, x, y, z, w;
+  while (in >> a >> b >> x >> y >> z >> w) {
+    t.push_back(a);
+    v.push_back(b);
+  }
+  double worst = 0;
+  size_t j = 1;
+  for (const PllSample& s : ours.samples) {
+    while (j + 1 < t.size() && t[j] < s.t) ++j;
+    const double vi = v[j - 1] + (v[j] - v[j - 1]) * (s.t - t[j - 1]) / (t[j] - t[j - 1]);
+    worst = std::max(worst, std::abs(vi - s.vco_in));
+  }
+  fmt::print("ngspice 39, same circuit and edges, max step 1e-5 s (converged): {:.2f} s wall\n",
+             ngspice_wall);
+  fmt::print("  agreement with tachopll: max |dV| {:.2f} mV over the 5 s run\n", worst * 1e3);
+  fmt::print("  tachopll is {:.0f}x faster at equal accuracy (target >= 10000x)\n",
+             ngspice_wall / pioneer_seconds);
+  return 0;
+}

@@ -1,0 +1,287 @@
+#include "report/design_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "report/check_output.hpp"
+#include "units/engineering_notation.hpp"
+#include "window/frequency_window.hpp"
+
+namespace tachopll {
+namespace {
+
+using nlohmann::json;
+
+const char* Symbol(const Component& c) { return c.unit == "ohm" ? "\xCE\xA9" : "F"; }
+
+std::string ReadoutName(Readout r) {
+  return r == Readout::kPin10 ? "pin10" : "buffered-pin9";
+}
+
+std::string ReadoutText(const CircuitDesign& d) {
+  return d.readout == Readout::kPin10
+             ? "pin 10 (DEMODULATOR OUT) with its load RS"
+             : "VCO_IN (pin 9) through a unity-gain CMOS op-amp buffer (the 4000B source follower "
+               "on pin 10 sits 1.5-2.2 V below VCO_IN and would hide the low-speed end)";
+}
+
+json MetricsJson(const std::string& profile, const Metrics& m, bool locked) {
+  return {{"profile", profile},
+          {"correlation", m.correlation},
+          {"mean_relative_error", m.mean_relative_error},
+          {"mean_relative_error_pointwise", m.mean_relative_error_pointwise},
+          {"rmse_m_s", m.rmse_m_s},
+          {"max_abs_error_m_s", m.max_abs_error_m_s},
+          {"lag_s", m.lag_s},
+          {"locked", locked}};
+}
+
+const MethodResult* Baseline(const ScenarioResult& r, const std::string& method, int holes) {
+  for (const MethodResult& b : r.baselines) {
+    if (b.method == method && b.holes == holes) return &b;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<ScenarioResult> ValidationRuns(const Spec& spec, const CircuitDesign& design,
+                                           std::uint64_t seed) {
+  const PllCircuit circuit = BuildCircuit(spec, design);
+  ScenarioOptions o;
+  o.seed = seed;
+  o.baseline_holes = {spec.encoder.holes};
+  if (spec.encoder.holes != 4096) o.baseline_holes.push_back(4096);
+  std::vector<ScenarioResult> runs;
+  for (const Profile& p : StandardProfiles(spec, ComputeFrequencyWindow(spec))) {
+    runs.push_back(RunScenario(spec, circuit, p, o));
+  }
+  return runs;
+}
+
+json DesignJson(const DesignResult& r, const json& spec_json, const std::vector<ScenarioResult>& runs) {
+  json j = CheckJson(r.check);
+  j.erase("defaults_used");
+  j["feasible"] = r.feasible;
+  j["meets_spec"] = r.meets_spec;
+  j["reasons"] = r.reasons;
+  j["spec"] = spec_json;
+  if (!r.feasible) return j;
+  const CircuitDesign& d = r.chosen.snapped;
+  json comps = json::array();
+  for (const Component& c : r.components) {
+    comps.push_back({{"ref", c.ref},
+                     {"value", c.value},
+                     {"ideal", c.ideal},
+                     {"unit", c.unit},
+                     {"series", c.series},
+                     {"tolerance", c.tolerance},
+                     {"role", c.role}});
+  }
+  j["components"] = comps;
+  const Volt vdd = d.vdd;
+  j["pll"] = {{"chip", d.chip->part},
+              {"phase_comparator", d.comparator},
+              {"loop_filter", d.filter.kind == LoopFilterKind::kRc ? "rc" : "lag-lead"},
+              {"topology", TopologyName(r.chosen.topology)},
+              {"readout", ReadoutName(d.readout)},
+              {"f_c_hz", r.chosen.loop.f_c_hz},
+              {"vco_f_min_hz", d.chip->vco.Frequency(Volt(0.0), d.vco, vdd).value()},
+              {"vco_f_max_hz", d.chip->vco.Frequency(vdd, d.vco, vdd).value()},
+              {"vco_gain_hz_per_v", r.chosen.loop.vco_gain_hz_per_v},
+              {"natural_frequency_hz", r.chosen.loop.natural_frequency_hz},
+              {"damping_ratio", r.chosen.loop.damping_ratio},
+              {"ripple_attenuation_db", r.chosen.loop.ripple_attenuation_db},
+              {"peaking_db", r.chosen.loop.peaking_db}};
+  j["calibration"] = {{"speed_m_s_per_v", d.calibration.speed_m_s_per_v},
+                      {"offset_v", d.calibration.offset_v},
+                      {"residual_m_s", r.calibration_residual_m_s},
+                      {"adc_lsb_v", r.check.spec.adc.vref.value() / std::ldexp(1.0, r.check.spec.adc.bits)}};
+  json validation = json::array();
+  for (const ScenarioResult& run : runs) {
+    validation.push_back(MetricsJson(run.profile, run.pll_method.metrics, run.pll.locked()));
+  }
+  j["validation"] = validation;
+  json comparison = json::array();
+  for (const ScenarioResult& run : runs) {
+    for (const MethodResult& b : run.baselines) {
+      json m = MetricsJson(run.profile, b.metrics, true);
+      m["method"] = b.method;
+      m["holes"] = b.holes;
+      comparison.push_back(m);
+    }
+  }
+  j["comparison"] = comparison;
+  const MonteCarloResult& mc = r.tolerance;
+  j["tolerance"] = {{"yield", mc.yield},
+                    {"samples", mc.builds},
+                    {"passed", mc.passed},
+                    {"worst_rmse_m_s", mc.worst_rmse_m_s},
+                    {"p95_rmse_m_s", mc.p95_rmse_m_s},
+                    {"worst_lag_s", mc.worst_lag_s},
+                    {"unlocked_builds", mc.unlocked_builds}};
+  json candidates = json::array();
+  for (const Candidate& c : r.candidates) {
+    json scores = json::array();
+    for (const ProfileScore& s : c.scores) scores.push_back(MetricsJson(s.profile, s.metrics, s.locked));
+    candidates.push_back({{"topology", TopologyName(c.topology)},
+                          {"cost", c.cost},
+                          {"ideal_cost", c.ideal_cost},
+                          {"optimiser", c.summary.BriefReport()},
+                          {"violations", c.violations},
+                          {"natural_frequency_hz", c.loop.natural_frequency_hz},
+                          {"damping_ratio", c.loop.damping_ratio},
+                          {"scores", scores}});
+  }
+  j["candidates"] = candidates;
+  j["hand_design"] = {{"topology", TopologyName(r.hand.topology)}, {"cost", r.hand.cost}};
+  j["tradeoff"] = r.tradeoff;
+  return j;
+}
+
+std::string BomCsv(const DesignResult& r) {
+  std::string out = "Reference,Value,Quantity,Tolerance,Description,Rationale,Series,Ideal\n";
+  const CircuitDesign& d = r.chosen.snapped;
+  out += fmt::format("U1,{},1,,PLL ({} {}),\"the chip of the spec; {}\",,\n", d.chip->part,
+                     d.comparator, d.filter.kind == LoopFilterKind::kRc ? "RC" : "lag-lead",
+                     TopologyName(r.chosen.topology));
+  for (const Component& c : r.components) {
+    const bool res = c.unit == "ohm";
+    out += fmt::format("{},{},1,{:g}%,\"{}\",\"{}\",{},{}\n", c.ref, FormatPartValue(c.value, res, 3),
+                       100 * c.tolerance, res ? "resistor" : "capacitor (film or C0G/X7R, non-polarised)",
+                       c.role, c.series, c.ideal > 0 ? FormatPartValue(c.ideal, res, 3) : "");
+  }
+  if (d.readout == Readout::kBufferedPin9) {
+    out += "U2,rail-to-rail CMOS op-amp,1,,unity-gain buffer,\"reads VCO_IN (pin 9) without loading it; the 4000B pin 10 follower would hide the low-speed end\",,\n";
+  }
+  if (!d.filter.post.empty()) {
+    out += "U3,rail-to-rail CMOS op-amp,1,,unity-gain buffer,\"drives the post-filter RC into the ADC\",,\n";
+  }
+  return out;
+}
+
+std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResult>& runs) {
+  const Spec& s = r.check.spec;
+  const FrequencyWindow& w = r.check.window;
+  std::string md;
+  md += fmt::format("# {} — tachopll design report\n\n", s.name.empty() ? r.check.source : s.name);
+  md += fmt::format("Verdict: **{}**.\n\n", r.meets_spec ? "the design meets the spec"
+                                                          : (r.feasible ? "the design does NOT meet the spec" : "infeasible"));
+  for (const std::string& reason : r.reasons) md += fmt::format("- {}\n", reason);
+  md += "\n## Spec and provenance\n\n";
+  md += fmt::format("Wheel Ø {} m, encoder {} holes × {} turns per wheel turn (duty {}), speeds {} to {} m/s, "
+                    "acceleration {} / deceleration {} m/s², motor f_n {} Hz, ζ {}; {} at {} V ± {:g} %; "
+                    "ADC {} bits, {} V, {} Hz; requirements: RMS error ≤ {} m/s, lag ≤ {} s.\n\n",
+                    s.wheel.diameter.value(), s.encoder.holes, s.encoder.turns_per_wheel_turn, s.encoder.duty_cycle,
+                    s.motion.min_speed.value(), s.motion.max_speed.value(), s.motion.max_accel.value(),
+                    s.motion.max_decel.value(), s.motor.natural_frequency.value(), s.motor.damping_ratio,
+                    s.pll.chip, s.pll.supply.value(), 100 * s.pll.supply_tolerance, s.adc.bits, s.adc.vref.value(),
+                    s.adc.sample_rate.value(), s.requirements.max_error.value(), s.requirements.max_lag.value());
+  if (!s.source.empty()) md += fmt::format("Source: {}\n\n", s.source);
+  md += "## Frequency window\n\n";
+  md += "| f_vmax | f_c (reading bandwidth) | f_emin | f_emax | ripple at min speed |\n|---|---|---|---|---|\n";
+  md += fmt::format("| {} | {} | {} | {} | {} |\n\n", FormatSi(w.f_vmax.value(), "Hz"),
+                    r.feasible ? FormatSi(r.chosen.loop.f_c_hz, "Hz") : "-", FormatSi(w.f_emin.value(), "Hz"),
+                    FormatSi(w.f_emax.value(), "Hz"),
+                    r.feasible ? FormatSi(r.chosen.loop.ripple_frequency_hz, "Hz") : "-");
+  if (!r.feasible) return md;
+  const CircuitDesign& d = r.chosen.snapped;
+  md += fmt::format("## Chosen circuit: {} {}\n\nReadout: {}.\n\n", d.chip->part, TopologyName(r.chosen.topology), ReadoutText(d));
+  md += "| part | value | ideal | series | tolerance | role |\n|---|---|---|---|---|---|\n";
+  for (const Component& c : r.components) {
+    md += fmt::format("| {} | {} | {} | {} | {:g} % | {} |\n", c.ref, FormatSi(c.value, Symbol(c)),
+                      c.ideal > 0 ? FormatSi(c.ideal, Symbol(c)) : "-", c.series, 100 * c.tolerance, c.role);
+  }
+  const LoopFigures& l = r.chosen.loop;
+  md += fmt::format("\nLoop: K_d {:.4g} V/rad, VCO gain {} per V, f_n {}, ζ {:.3f}, reading bandwidth f_c {}, "
+                    "peaking {:.1f} dB, ripple attenuated {:.1f} dB at {}.\n\n",
+                    l.kd_v_per_rad, FormatSi(l.vco_gain_hz_per_v, "Hz"), FormatSi(l.natural_frequency_hz, "Hz"),
+                    l.damping_ratio, FormatSi(l.f_c_hz, "Hz"), l.peaking_db, l.ripple_attenuation_db,
+                    FormatSi(l.ripple_frequency_hz, "Hz"));
+  md += r.tradeoff + "\n\n";
+  md += "## Validation by transient simulation, against the M method\n\n";
+  md += "| profile | method | holes | correlation | mean rel. error | RMSE m/s | max abs error m/s | lag s | locked |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const ScenarioResult& run : runs) {
+    const Metrics& m = run.pll_method.metrics;
+    md += fmt::format("| {} | PLL | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | {} |\n", run.profile,
+                      s.encoder.holes, m.correlation, m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
+                      m.lag_s, run.pll.locked() ? "yes" : "NO");
+    std::vector<int> holes_list{s.encoder.holes};
+    if (s.encoder.holes != 4096) holes_list.push_back(4096);
+    for (const char* method : {"M", "T"}) {
+      for (int holes : holes_list) {
+        const MethodResult* b = Baseline(run, method, holes);
+        if (!b) continue;
+        md += fmt::format("| {} | {} | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | - |\n", run.profile, method,
+                          holes, b->metrics.correlation, b->metrics.mean_relative_error, b->metrics.rmse_m_s,
+                          b->metrics.max_abs_error_m_s, b->metrics.lag_s);
+      }
+    }
+  }
+  md += "\nM: rising edges counted in windows of 1/adc.sample_rate_hz. T: both edges timed with a 1 MHz "
+        "timer, as a microcontroller capture unit does.\n\n";
+  const MonteCarloResult& mc = r.tolerance;
+  md += "## Tolerance analysis\n\n";
+  md += fmt::format("{} Monte Carlo builds (parts uniform in their tolerance, VCO ±{:g} % part to part, "
+                    "supply ±{:g} %, PC2 leakage up to the datasheet maximum), each calibrated at two speeds: "
+                    "yield **{:.1f} %** ({} pass), worst RMSE {:.4g} m/s, 95th percentile {:.4g} m/s, worst lag "
+                    "{:.3g} s, {} builds out of lock.\n\n",
+                    mc.builds, 100 * d.chip->part_to_part_spread, 100 * s.pll.supply_tolerance, 100 * mc.yield,
+                    mc.passed, mc.worst_rmse_m_s, mc.p95_rmse_m_s, mc.worst_lag_s, mc.unlocked_builds);
+  md += "## Calibration\n\n";
+  const double ua = s.motion.min_speed.value() + 0.25 * (s.motion.max_speed - s.motion.min_speed).value();
+  const double ub = s.motion.min_speed.value() + 0.75 * (s.motion.max_speed - s.motion.min_speed).value();
+  const double lsb = s.adc.vref.value() / std::ldexp(1.0, s.adc.bits);
+  md += fmt::format(
+      "1. Run the wheel at a steady {:.3g} m/s (measure it by counting encoder edges over 10 s) and "
+      "record the mean ADC voltage V_a.\n2. Repeat at {:.3g} m/s for V_b.\n3. speed_m_s_per_v = "
+      "({:.3g} − {:.3g})/(V_b − V_a), offset_v = V_a − {:.3g}/speed_m_s_per_v.\n\nModel values: "
+      "speed = (V − {:.5f} V) × {:.5f} m/s per V; from the ADC code n: speed = ((n + 0.5) × {:.6g} V − "
+      "{:.5f} V) × {:.5f} m/s per V. Worst static error of the calibrated model over the speed range: "
+      "{:.3g} m/s.\n\n",
+      ua, ub, ub, ua, ua, d.calibration.offset_v, d.calibration.speed_m_s_per_v, lsb, d.calibration.offset_v,
+      d.calibration.speed_m_s_per_v, r.calibration_residual_m_s);
+  md += "## Alternatives considered\n\n| topology | cost (mean RMSE + penalties, m/s) | why it lost |\n|---|---|---|\n";
+  for (const Candidate& c : r.candidates) {
+    std::string why = c.topology == r.chosen.topology ? "chosen" : "higher cost";
+    if (!c.violations.empty()) why += "; " + c.violations.front();
+    for (const ProfileScore& sc : c.scores) {
+      if (!sc.locked) {
+        why += fmt::format("; out of lock on {}", sc.profile);
+        break;
+      }
+    }
+    md += fmt::format("| {} | {:.5g} | {} |\n", TopologyName(c.topology), c.cost, why);
+  }
+  md += fmt::format("| datasheet procedure ({}) | {:.5g} | the optimiser's result is never worse |\n",
+                    TopologyName(r.hand.topology), r.hand.cost);
+  return md;
+}
+
+std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
+  std::string out;
+  if (!r.feasible) {
+    out += "INFEASIBLE: no design can meet this spec.\n";
+    for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
+    return out;
+  }
+  const CircuitDesign& d = r.chosen.snapped;
+  out += fmt::format("{}: {} {}\n", r.meets_spec ? "design meets the spec" : "design does NOT meet the spec",
+                     d.chip->part, TopologyName(r.chosen.topology));
+  for (const Component& c : r.components) {
+    out += fmt::format("  {:<3} {:>9}  {}\n", c.ref, FormatSi(c.value, Symbol(c)), c.role);
+  }
+  for (const ProfileScore& s : r.chosen.scores) {
+    out += fmt::format("  {:<9} RMSE {:.4f} m/s, mean rel. error {:.5f}, lag {:.4f} s, {}\n", s.profile,
+                       s.metrics.rmse_m_s, s.metrics.mean_relative_error, s.metrics.lag_s,
+                       s.locked ? "locked" : "OUT OF LOCK");
+  }
+  out += fmt::format("  tolerance: yield {:.1f} % of {} builds, worst RMSE {:.4f} m/s\n", 100 * r.tolerance.yield,
+                     r.tolerance.builds, r.tolerance.worst_rmse_m_s);
+  for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
+  out += fmt::format("wrote {}/design.json, report.md, bom.csv, netlist.cir\n", out_dir);
+  return out;
+}
+
+}  // namespace tachopll

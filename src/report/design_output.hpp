@@ -1,0 +1,32 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "design/designer.hpp"
+#include "sim/scenario.hpp"
+
+namespace tachopll {
+
+/// The validation runs of a chosen design with the M-method comparison (spec holes and 4096).
+std::vector<ScenarioResult> ValidationRuns(const Spec& spec, const CircuitDesign& design,
+                                           std::uint64_t seed);
+
+/// design.json: the contract's keys (feasible, reasons, bounds, components, pll, calibration,
+/// validation, tolerance) plus the spec itself (so that `simulate design.json` reruns it), the
+/// readout, the candidates and why they lost, the hand design, and the optimiser's summaries.
+nlohmann::json DesignJson(const DesignResult& result, const nlohmann::json& spec_json,
+                          const std::vector<ScenarioResult>& runs);
+
+/// bom.csv: Reference,Value,Quantity,Tolerance,Description,Rationale (+ Series, Ideal).
+std::string BomCsv(const DesignResult& result);
+
+/// report.md: the design report (spec and provenance, window, parts and why, margins,
+/// validation against the M method, tolerance analysis, calibration, alternatives).
+std::string ReportMarkdown(const DesignResult& result, const std::vector<ScenarioResult>& runs);
+
+/// The command-line summary of a design run.
+std::string DesignSummary(const DesignResult& result, const std::string& out_dir);
+
+}  // namespace tachopll
