@@ -92,3 +92,6 @@ endif()
 
 add_executable(sim_bench bench/sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE tachopll_core)
+
+add_executable(design_bench bench/design_bench.cpp)
+target_link_libraries(design_bench PRIVATE tachopll_core)
