@@ -71,6 +71,8 @@ add_library(tachopll_core STATIC
   src/report/file_output.cpp
   src/report/spice_netlist.cpp
   src/report/design_output.cpp
+  src/report/svg_plot.cpp
+  src/report/report_html.cpp
   src/cli/commands.cpp
   ${TACHOPLL_EMBEDDED})
 target_include_directories(tachopll_core PUBLIC ${CMAKE_SOURCE_DIR}/src)

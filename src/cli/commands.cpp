@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <ostream>
 #include <sstream>
 
@@ -12,8 +13,8 @@
 #include "design/design_file.hpp"
 #include "design/designer.hpp"
 #include "report/design_output.hpp"
+#include "report/report_html.hpp"
 #include "report/spice_netlist.hpp"
-#include "sim/motor_response.hpp"
 #include "design/front_end.hpp"
 #include "design/spec_check.hpp"
 #include "report/check_output.hpp"
@@ -347,34 +348,20 @@ ExitStatus RunDesignCommand(const std::vector<std::string>& args, std::ostream& 
   if (result.feasible) {
     const CircuitDesign& d = result.chosen.snapped;
     runs = ValidationRuns(spec, d, options.seed);
-    // The netlist's stimulus: the first seconds of the square profile, from the locked state.
-    const Profile square = NamedProfile("square", spec, result.check.window);
-    const double t_end = std::min(square.duration().value(), 3.0);
-    const MotorTrajectory m = MotorTrajectory::Simulate(spec.motor, square, Second(-1.0), Second(t_end), Second(1e-3));
-    const EncoderModel e = EncoderModel::FromSpec(spec, options.seed);
-    SpiceRun run;
-    run.title = fmt::format("{}: {} {}", spec.name, d.chip->part, TopologyName(result.chosen.topology));
-    run.edges = e.Edges(m, Second(-1.0), Second(t_end));
-    run.t_begin = -1.0;
-    run.t_end = t_end;
-    const PllCircuit circuit = BuildCircuit(spec, d);
-    const double f0 = square.Speed(Second(0.0)).value() * e.CyclesPerMetre();
-    run.initial_vco_in = circuit.vco.InputFor(f0);
-    size_t first = 0;
-    while (first < run.edges.size() && !run.edges[first].rising) ++first;
-    const double lag = circuit.comparator == PhaseComparatorKind::kXor
-                           ? std::clamp(run.initial_vco_in / (2 * d.vdd.value()), 0.02, 0.48)
-                           : 1e-3;
-    run.initial_theta = first < run.edges.size() ? -(run.edges[first].t + 1.0) * f0 - lag : 0.0;
-    run.max_step = std::min(1e-5, 0.01 / std::max(f0, 1.0));
-    run.output_file = "netlist.out";
-    netlist = SpiceNetlist(circuit, run);
+    netlist = SpiceNetlist(BuildCircuit(spec, d), NetlistRun(spec, d, options.seed));
   }
   // Every output is rendered before the first is written, and each is written atomically.
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("design.json", DesignJson(result, spec_json, runs).dump(2) + "\n");
   if (result.feasible) {
-    files.emplace_back("report.md", ReportMarkdown(result, runs));
+    const std::string md = ReportMarkdown(result, runs);
+    std::map<std::string, std::string> svgs;
+    for (const auto& [name, svg] : ReportPlots(result, runs)) {
+      files.emplace_back(name, svg);
+      svgs[name] = svg;
+    }
+    files.emplace_back("report.md", md);
+    files.emplace_back("report.html", MarkdownToHtml(md, svgs, spec.name.empty() ? path : spec.name));
     files.emplace_back("bom.csv", BomCsv(result));
     files.emplace_back("netlist.cir", netlist);
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "report/check_output.hpp"
+#include "report/svg_plot.hpp"
+#include "sim/motor_response.hpp"
 #include "units/engineering_notation.hpp"
 #include "window/frequency_window.hpp"
 
@@ -179,7 +181,7 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
                     s.pll.chip, s.pll.supply.value(), 100 * s.pll.supply_tolerance, s.adc.bits, s.adc.vref.value(),
                     s.adc.sample_rate.value(), s.requirements.max_error.value(), s.requirements.max_lag.value());
   if (!s.source.empty()) md += fmt::format("Source: {}\n\n", s.source);
-  md += "## Frequency window\n\n";
+  md += "## Frequency window\n\n![The frequency window on one log axis](window.svg)\n\n";
   md += "| f_vmax | f_c (reading bandwidth) | f_emin | f_emax | ripple at min speed |\n|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} |\n\n", FormatSi(w.f_vmax.value(), "Hz"),
                     r.feasible ? FormatSi(r.chosen.loop.f_c_hz, "Hz") : "-", FormatSi(w.f_emin.value(), "Hz"),
@@ -221,6 +223,10 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
   }
   md += "\nM: rising edges counted in windows of 1/adc.sample_rate_hz. T: both edges timed with a 1 MHz "
         "timer, as a microcontroller capture unit does.\n\n";
+  for (const ScenarioResult& run : runs) {
+    md += fmt::format("![{0} profile: true speed, PLL reading and M method](transient_{0}.svg)\n\n", run.profile);
+    md += fmt::format("![{0} profile: error of the PLL reading and of the M method with 4096 holes](error_{0}.svg)\n\n", run.profile);
+  }
   const MonteCarloResult& mc = r.tolerance;
   md += "## Tolerance analysis\n\n";
   md += fmt::format("{} Monte Carlo builds (parts uniform in their tolerance, VCO ±{:g} % part to part, "
@@ -229,6 +235,7 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
                     "{:.3g} s, {} builds out of lock.\n\n",
                     mc.builds, 100 * d.chip->part_to_part_spread, 100 * s.pll.supply_tolerance, 100 * mc.yield,
                     mc.passed, mc.worst_rmse_m_s, mc.p95_rmse_m_s, mc.worst_lag_s, mc.unlocked_builds);
+  md += "![Histogram of the worst RMSE per Monte Carlo build](tolerance.svg)\n\n";
   md += "## Calibration\n\n";
   const double ua = s.motion.min_speed.value() + 0.25 * (s.motion.max_speed - s.motion.min_speed).value();
   const double ub = s.motion.min_speed.value() + 0.75 * (s.motion.max_speed - s.motion.min_speed).value();
@@ -259,6 +266,96 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
   return md;
 }
 
+std::vector<std::pair<std::string, std::string>> ReportPlots(const DesignResult& r,
+                                                             const std::vector<ScenarioResult>& runs) {
+  std::vector<std::pair<std::string, std::string>> plots;
+  const FrequencyWindow& w = r.check.window;
+  Plot win;
+  win.title = "Frequency window (log axis): the reading must pass f_vmax and stop the ripple";
+  win.x_label = "frequency (Hz)";
+  win.y_label = "";
+  win.log_x = true;
+  win.height = 240;
+  win.y_axis = false;
+  win.shade_lo = w.f_vmax.value();
+  win.shade_hi = w.f_emin.value();
+  win.shade_label = "f_vmax < f_c < f_emin";
+  win.markers = {{w.f_vmax.value(), "f_vmax", "#204a87"},
+                 {w.f_emin.value(), "f_emin", "#4e9a06"},
+                 {w.f_emax.value(), "f_emax", "#4e9a06"}};
+  if (r.feasible) {
+    win.markers.push_back({r.chosen.loop.f_c_hz, "f_c", "#cc0000"});
+    win.markers.push_back({r.chosen.loop.ripple_frequency_hz, "ripple (min speed)", "#c17d11"});
+  }
+  win.series.push_back({"", {w.f_vmax.value() / 3, w.f_emax.value() * 3}, {0.0, 0.0}, "white", false});
+  plots.emplace_back("window.svg", RenderSvg(win));
+  for (const ScenarioResult& run : runs) {
+    Plot speed;
+    speed.title = fmt::format("{} profile: true and measured speed", run.profile);
+    speed.x_label = "time (s)";
+    speed.y_label = "speed (m/s)";
+    // The M method with the same encoder first, in a light colour: it jumps between multiples
+    // of its resolution and would hide the others.
+    for (const MethodResult& b : run.baselines) {
+      if (b.method == "M" && b.holes == r.check.spec.encoder.holes) {
+        speed.series.push_back({fmt::format("M method, {} holes", b.holes), run.t, b.speed, "#c6d9ee", false});
+      }
+    }
+    speed.series.push_back({"true speed (motor output)", run.t, run.truth, "#000000", false});
+    speed.series.push_back({fmt::format("PLL, {} holes", r.check.spec.encoder.holes), run.t, run.pll_method.speed, "#cc0000", true});
+    plots.emplace_back(fmt::format("transient_{}.svg", run.profile), RenderSvg(speed));
+    Plot err;
+    err.title = fmt::format("{} profile: error of the reading", run.profile);
+    err.x_label = "time (s)";
+    err.y_label = "measured - true (m/s)";
+    std::vector<double> e;
+    for (size_t i = 0; i < run.truth.size() && i < run.pll_method.speed.size(); ++i) e.push_back(run.pll_method.speed[i] - run.truth[i]);
+    err.series.push_back({"PLL error", run.t, e, "#cc0000", false});
+    for (const MethodResult& b : run.baselines) {
+      if (b.method == "M" && b.holes == 4096) {
+        std::vector<double> em;
+        for (size_t i = 0; i < run.truth.size() && i < b.speed.size(); ++i) em.push_back(b.speed[i] - run.truth[i]);
+        err.series.push_back({"M method error, 4096 holes", run.t, em, "#729fcf", true});
+      }
+    }
+    plots.emplace_back(fmt::format("error_{}.svg", run.profile), RenderSvg(err));
+  }
+  if (r.feasible) {
+    plots.emplace_back("tolerance.svg",
+                       RenderSvg(Histogram(fmt::format("Monte Carlo: worst RMSE per build ({} builds)", r.tolerance.builds),
+                                           "RMSE over the profiles, worst per build (m/s)",
+                                           r.tolerance.rmse_per_build, 30, r.check.spec.requirements.max_error.value(),
+                                           "requirement")));
+  }
+  return plots;
+}
+
+SpiceRun NetlistRun(const Spec& spec, const CircuitDesign& d, std::uint64_t seed) {
+  const Profile square = NamedProfile("square", spec, ComputeFrequencyWindow(spec));
+  const double t_end = std::min(square.duration().value(), 3.0);
+  const MotorTrajectory m = MotorTrajectory::Simulate(spec.motor, square, Second(-1.0), Second(t_end), Second(1e-3));
+  const EncoderModel e = EncoderModel::FromSpec(spec, seed);
+  SpiceRun run;
+  run.title = fmt::format("{}: {} {} {}", spec.name, d.chip->part, d.comparator,
+                          d.filter.kind == LoopFilterKind::kRc ? "RC" : "lag-lead");
+  run.edges = e.Edges(m, Second(-1.0), Second(t_end));
+  run.t_begin = -1.0;
+  run.t_end = t_end;
+  const PllCircuit circuit = BuildCircuit(spec, d);
+  const double f0 = square.Speed(Second(0.0)).value() * e.CyclesPerMetre();
+  run.initial_vco_in = circuit.vco.InputFor(f0);
+  size_t first = 0;
+  while (first < run.edges.size() && !run.edges[first].rising) ++first;
+  // The same locked start as PllSimulator::Run.
+  const double lag = circuit.comparator == PhaseComparatorKind::kXor
+                         ? std::clamp(run.initial_vco_in / (2 * d.vdd.value()), 0.02, 0.48)
+                         : 1e-3;
+  run.initial_theta = first < run.edges.size() ? -(run.edges[first].t + 1.0) * f0 - lag : 0.0;
+  run.max_step = std::min(1e-5, 0.01 / std::max(f0, 1.0));
+  run.output_file = "netlist.out";
+  return run;
+}
+
 std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
   std::string out;
   if (!r.feasible) {
@@ -280,7 +377,7 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
   out += fmt::format("  tolerance: yield {:.1f} % of {} builds, worst RMSE {:.4f} m/s\n", 100 * r.tolerance.yield,
                      r.tolerance.builds, r.tolerance.worst_rmse_m_s);
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
-  out += fmt::format("wrote {}/design.json, report.md, bom.csv, netlist.cir\n", out_dir);
+  out += fmt::format("wrote {}/design.json, report.md, report.html, bom.csv, netlist.cir and the plots\n", out_dir);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "design/designer.hpp"
+#include "report/spice_netlist.hpp"
 #include "sim/scenario.hpp"
 
 namespace tachopll {
@@ -25,6 +26,15 @@ std::string BomCsv(const DesignResult& result);
 /// report.md: the design report (spec and provenance, window, parts and why, margins,
 /// validation against the M method, tolerance analysis, calibration, alternatives).
 std::string ReportMarkdown(const DesignResult& result, const std::vector<ScenarioResult>& runs);
+
+/// The report's plots as (file name, SVG): window.svg, transient_<profile>.svg (true speed, PLL,
+/// M method with the spec's encoder), error_<profile>.svg, tolerance.svg.
+std::vector<std::pair<std::string, std::string>> ReportPlots(const DesignResult& result,
+                                                             const std::vector<ScenarioResult>& runs);
+
+/// The stimulus and start of netlist.cir: the first seconds (≤ 3 s) of the square profile from
+/// the locked state, with the same encoder edges the built-in simulator sees.
+SpiceRun NetlistRun(const Spec& spec, const CircuitDesign& design, std::uint64_t seed);
 
 /// The command-line summary of a design run.
 std::string DesignSummary(const DesignResult& result, const std::string& out_dir);

@@ -1,0 +1,172 @@
+#include "report/svg_plot.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tachopll {
+namespace {
+
+std::string Escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+// "Nice" linear ticks covering [lo, hi].
+std::vector<double> Ticks(double lo, double hi, int target) {
+  const double span = hi - lo;
+  if (!(span > 0)) return {lo};
+  const double raw = span / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  }
+  std::vector<double> t;
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) t.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return t;
+}
+
+std::string TickLabel(double v) {
+  if (v == 0) return "0";
+  const double a = std::abs(v);
+  if (a >= 1e4 || a < 1e-3) return fmt::format("{:.0e}", v);
+  return fmt::format("{:g}", std::round(v * 1e6) / 1e6);
+}
+
+}  // namespace
+
+std::string RenderSvg(const Plot& p) {
+  const double left = 70, right = 20, top = 30, bottom = 70;
+  const double w = p.width - left - right, h = p.height - top - bottom;
+  double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
+  for (const PlotSeries& s : p.series) {
+    for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (p.log_x && s.x[i] <= 0) continue;
+      xlo = std::min(xlo, s.x[i]);
+      xhi = std::max(xhi, s.x[i]);
+      ylo = std::min(ylo, s.y[i]);
+      yhi = std::max(yhi, s.y[i]);
+    }
+  }
+  for (const PlotMarker& m : p.markers) {
+    xlo = std::min(xlo, m.x);
+    xhi = std::max(xhi, m.x);
+  }
+  if (!std::isfinite(xlo)) xlo = 0, xhi = 1;
+  if (!std::isfinite(ylo)) ylo = 0, yhi = 1;
+  if (p.log_x) {
+    xlo = std::pow(10.0, std::floor(std::log10(xlo)));
+    xhi = std::pow(10.0, std::ceil(std::log10(xhi)));
+  }
+  if (yhi - ylo < 1e-12) {
+    ylo -= 0.5;
+    yhi += 0.5;
+  }
+  const double pad = 0.05 * (yhi - ylo);
+  ylo -= pad;
+  yhi += pad;
+  auto fx = [&](double x) {
+    return p.log_x ? left + w * (std::log10(x) - std::log10(xlo)) / (std::log10(xhi) - std::log10(xlo))
+                   : left + w * (x - xlo) / (xhi - xlo);
+  };
+  auto fy = [&](double y) { return top + h * (1 - (y - ylo) / (yhi - ylo)); };
+
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      p.width, p.height, p.width, p.height);
+  svg += fmt::format("<text x=\"{}\" y=\"18\" font-size=\"14\" font-weight=\"bold\">{}</text>\n", left, Escape(p.title));
+  if (p.shade_hi > p.shade_lo) {
+    const double a = fx(std::max(p.shade_lo, xlo)), b = fx(std::min(p.shade_hi, xhi));
+    svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#d9f0d9\"/>\n", a, top, std::max(b - a, 0.0), h);
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"#2a7a2a\">{}</text>\n", a + 4, top + 14, Escape(p.shade_label));
+  }
+  // Grid and ticks.
+  std::vector<double> xt;
+  if (p.log_x) {
+    for (double d = xlo; d <= xhi * 1.0001; d *= 10) xt.push_back(d);
+  } else {
+    xt = Ticks(xlo, xhi, 8);
+  }
+  for (double t : xt) {
+    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#e0e0e0\"/>\n", fx(t), top, top + h);
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", fx(t), top + h + 16, TickLabel(t));
+  }
+  for (double t : p.y_axis ? Ticks(ylo, yhi, 5) : std::vector<double>{}) {
+    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{2:.2f}\" y2=\"{1:.2f}\" stroke=\"#e0e0e0\"/>\n", left, fy(t), left + w);
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", left - 6, fy(t) + 4, TickLabel(t));
+  }
+  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, w, h);
+  svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", left + w / 2, top + h + 34, Escape(p.x_label));
+  svg += fmt::format("<text x=\"14\" y=\"{:.2f}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {:.2f})\">{}</text>\n",
+                     top + h / 2, top + h / 2, Escape(p.y_label));
+  // Series, decimated to at most ~1500 points each so that the file stays small.
+  for (const PlotSeries& s : p.series) {
+    std::string path;
+    const size_t n = std::min(s.x.size(), s.y.size());
+    const size_t stride = std::max<size_t>(1, n / 1500);
+    for (size_t i = 0; i < n; i += stride) {
+      if (p.log_x && s.x[i] <= 0) continue;
+      path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", fx(s.x[i]), fy(s.y[i]));
+    }
+    svg += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{}/>\n", path, s.colour,
+                       s.dashed ? " stroke-dasharray=\"5,3\"" : "");
+  }
+  for (const PlotMarker& m : p.markers) {
+    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"{3}\" stroke-width=\"2\"/>\n",
+                       fx(m.x), top, top + h, m.colour);
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\" transform=\"rotate(-90 {:.2f} {:.2f})\">{}</text>\n",
+                       fx(m.x) - 4, top + h - 6, m.colour, fx(m.x) - 4, top + h - 6, Escape(m.label));
+  }
+  // Legend below the axis label.
+  double lx = left;
+  for (const PlotSeries& s : p.series) {
+    svg += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" stroke-width=\"3\"{4}/>\n",
+                       lx, top + h + 52, lx + 22, s.colour, s.dashed ? " stroke-dasharray=\"5,3\"" : "");
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 27, top + h + 56, Escape(s.label));
+    lx += 40 + 7.0 * static_cast<double>(s.label.size());
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+Plot Histogram(const std::string& title, const std::string& x_label, const std::vector<double>& values,
+               int bins, double limit, const std::string& limit_label) {
+  Plot p;
+  p.title = title;
+  p.x_label = x_label;
+  p.y_label = "builds";
+  if (values.empty()) return p;
+  double lo = *std::min_element(values.begin(), values.end());
+  double hi = std::max(*std::max_element(values.begin(), values.end()), limit);
+  if (hi <= lo) hi = lo + 1e-9;
+  std::vector<int> count(static_cast<size_t>(bins));
+  for (double v : values) {
+    const int b = std::clamp(static_cast<int>((v - lo) / (hi - lo) * bins), 0, bins - 1);
+    ++count[static_cast<size_t>(b)];
+  }
+  PlotSeries s{"builds per bin", {}, {}, "#3465a4", false};
+  for (int b = 0; b < bins; ++b) {
+    const double a = lo + (hi - lo) * b / bins, c = lo + (hi - lo) * (b + 1) / bins;
+    s.x.insert(s.x.end(), {a, a, c, c});
+    s.y.insert(s.y.end(), {0.0, static_cast<double>(count[static_cast<size_t>(b)]),
+                           static_cast<double>(count[static_cast<size_t>(b)]), 0.0});
+  }
+  p.series.push_back(s);
+  if (limit > 0) p.markers.push_back({limit, limit_label, "#cc0000"});
+  return p;
+}
+
+}  // namespace tachopll
