@@ -10,6 +10,8 @@ endif()
 
 option(TACHOPLL_WERROR "Treat compiler warnings as errors" OFF)
 option(TACHOPLL_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(TACHOPLL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TACHOPLL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(NLopt REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -19,6 +21,11 @@ find_package(fmt REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(TACHOPLL_WERROR)
   add_compile_options(-Werror)
+endif()
+if(TACHOPLL_SANITIZE)
+  # Any report aborts the test that triggered it, so CI fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # The chip models are data: datasheets/*.json, compiled into the library.
@@ -97,3 +104,12 @@ target_link_libraries(sim_bench PRIVATE tachopll_core)
 
 add_executable(design_bench bench/design_bench.cpp)
 target_link_libraries(design_bench PRIVATE tachopll_core)
+
+if(TACHOPLL_FUZZ)
+  foreach(target spec_fuzzer profile_csv_fuzzer design_file_fuzzer)
+    add_executable(${target} fuzz/${target}.cpp)
+    target_link_libraries(${target} PRIVATE tachopll_core)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

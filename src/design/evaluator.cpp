@@ -19,6 +19,7 @@ Evaluator::Evaluator(const Spec& spec, const std::vector<Profile>& profiles, std
   const EncoderModel encoder = EncoderModel::FromSpec(spec, seed);
   const double ts = 1.0 / spec.adc.sample_rate.value();
   for (const Profile& p : profiles) {
+    CheckRunSize(spec, p, spec.encoder.holes);
     Prepared q;
     q.t_end = p.duration().value();
     q.initial_frequency_hz = p.Speed(Second(0.0)).value() * encoder.CyclesPerMetre();

@@ -1,10 +1,13 @@
 #include "sim/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "sim/estimators/estimators.hpp"
 #include "sim/motor_response.hpp"
+#include "spec/input_error.hpp"
 #include "window/frequency_window.hpp"
 
 namespace tachopll {
@@ -21,8 +24,28 @@ double DefaultTrackingBandwidth(const Spec& spec) {
   return std::min(b, 0.4 * spec.adc.sample_rate.value());
 }
 
+void CheckRunSize(const Spec& spec, const Profile& profile, int holes) {
+  const double duration = profile.duration().value();
+  double top = 0.0;
+  for (int k = 0; k <= 2000; ++k) top = std::max(top, profile.Speed(Second(duration * k / 2000.0)).value());
+  top = std::max(top * 1.3, spec.motion.max_speed.value());  // the motor's overshoot
+  EncoderModel e = EncoderModel::FromSpec(spec, 1);
+  e.holes = holes;
+  const double edges = 2.0 * e.CyclesPerMetre() * top * (duration + 60.0);
+  const double samples = duration * spec.adc.sample_rate.value();
+  constexpr double kMaxEdges = 50e6, kMaxSamples = 20e6;
+  if (edges > kMaxEdges || samples > kMaxSamples) {
+    throw UsageError(fmt::format(
+        "the {} s {} run would need about {:.3g} million encoder edges with {} holes and {:.3g} "
+        "million ADC samples (limits: 50 and 20 million); shorten it with --duration",
+        duration, profile.name(), edges / 1e6, holes, samples / 1e6));
+  }
+}
+
 ScenarioResult RunScenario(const Spec& spec, const PllCircuit& circuit, const Profile& profile,
                            const ScenarioOptions& options) {
+  CheckRunSize(spec, profile, spec.encoder.holes);
+  for (int holes : options.baseline_holes) CheckRunSize(spec, profile, holes);
   ScenarioResult r;
   r.profile = profile.name();
   r.description = profile.description();

@@ -54,6 +54,11 @@ double WarmupSeconds(const PllSimulator& sim, double initial_frequency_hz);
 ScenarioResult RunScenario(const Spec& spec, const PllCircuit& circuit, const Profile& profile,
                            const ScenarioOptions& options);
 
+/// Bounds the work and memory of a run before it starts: at most 50 million encoder edges per
+/// encoder and 20 million ADC samples (a 3600 s profile on a 16 kHz encoder would need 115
+/// million edges, 2 GB). @throws UsageError saying what to shorten.
+void CheckRunSize(const Spec& spec, const Profile& profile, int holes);
+
 /// The default tracking-PLL bandwidth for a spec: −3 dB (0.644·b) at the geometric centre of the
 /// cutoff window, capped by T_s·kp < 0.8.
 double DefaultTrackingBandwidth(const Spec& spec);
