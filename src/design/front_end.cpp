@@ -1,5 +1,6 @@
 #include "design/front_end.hpp"
 
+#include "design/designer.hpp"
 #include "design/hand_design.hpp"
 
 namespace tachopll {
@@ -13,6 +14,10 @@ std::pair<std::string, LoopFilterKind> ResolveTopology(const Spec& spec) {
 }
 
 CircuitDesign DesignFrontEnd(const Spec& spec, const ChipModel& chip) {
+  DesignOptions options;
+  options.monte_carlo_builds = 0;
+  const DesignResult r = RunDesign(spec, "spec", ChipLibrary::Builtin(), options);
+  if (r.feasible) return r.chosen.snapped;
   const auto [pc, filter] = ResolveTopology(spec);
   return HandDesign(spec, chip, pc, filter);
 }

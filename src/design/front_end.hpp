@@ -12,8 +12,8 @@ namespace tachopll {
 /// integrator).
 std::pair<std::string, LoopFilterKind> ResolveTopology(const Spec& spec);
 
-/// The design `simulate` and `compare` run when given a spec: today the datasheet procedure
-/// (HandDesign) with the spec's topology.
+/// The design `simulate` and `compare` run when given a spec: the optimiser's (RunDesign without
+/// the tolerance analysis, seed 42), as `tachopll design` would choose it.
 CircuitDesign DesignFrontEnd(const Spec& spec, const ChipModel& chip);
 
 }  // namespace tachopll

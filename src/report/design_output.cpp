@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "report/check_output.hpp"
+#include "report/sim_output.hpp"
 #include "report/svg_plot.hpp"
 #include "sim/motor_response.hpp"
 #include "units/engineering_notation.hpp"
@@ -39,6 +40,14 @@ json MetricsJson(const std::string& profile, const Metrics& m, bool locked) {
           {"locked", locked}};
 }
 
+}  // namespace
+
+int FineEncoderHoles(const Spec& spec) {
+  return std::max(1, static_cast<int>(std::lround(4096.0 / spec.encoder.turns_per_wheel_turn)));
+}
+
+namespace {
+
 const MethodResult* Baseline(const ScenarioResult& r, const std::string& method, int holes) {
   for (const MethodResult& b : r.baselines) {
     if (b.method == method && b.holes == holes) return &b;
@@ -54,7 +63,8 @@ std::vector<ScenarioResult> ValidationRuns(const Spec& spec, const CircuitDesign
   ScenarioOptions o;
   o.seed = seed;
   o.baseline_holes = {spec.encoder.holes};
-  if (spec.encoder.holes != 4096) o.baseline_holes.push_back(4096);
+  const int fine = FineEncoderHoles(spec);
+  if (fine != spec.encoder.holes) o.baseline_holes.push_back(fine);
   std::vector<ScenarioResult> runs;
   for (const Profile& p : StandardProfiles(spec, ComputeFrequencyWindow(spec))) {
     runs.push_back(RunScenario(spec, circuit, p, o));
@@ -210,7 +220,7 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
                       s.encoder.holes, m.correlation, m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
                       m.lag_s, run.pll.locked() ? "yes" : "NO");
     std::vector<int> holes_list{s.encoder.holes};
-    if (s.encoder.holes != 4096) holes_list.push_back(4096);
+    if (FineEncoderHoles(s) != s.encoder.holes) holes_list.push_back(FineEncoderHoles(s));
     for (const char* method : {"M", "T"}) {
       for (int holes : holes_list) {
         const MethodResult* b = Baseline(run, method, holes);
@@ -221,11 +231,13 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
       }
     }
   }
-  md += "\nM: rising edges counted in windows of 1/adc.sample_rate_hz. T: both edges timed with a 1 MHz "
-        "timer, as a microcontroller capture unit does.\n\n";
+  md += fmt::format("\nM: rising edges counted in windows of 1/adc.sample_rate_hz; {} holes is the "
+                    "fine encoder of the paper's comparison (4096 edges per wheel turn). T: both edges "
+                    "timed with a 1 MHz timer, as a microcontroller capture unit does.\n\n",
+                    FineEncoderHoles(s));
   for (const ScenarioResult& run : runs) {
     md += fmt::format("![{0} profile: true speed, PLL reading and M method](transient_{0}.svg)\n\n", run.profile);
-    md += fmt::format("![{0} profile: error of the PLL reading and of the M method with 4096 holes](error_{0}.svg)\n\n", run.profile);
+    md += fmt::format("![{0} profile: error of the PLL reading and of the M method with {1} holes](error_{0}.svg)\n\n", run.profile, FineEncoderHoles(s));
   }
   const MonteCarloResult& mc = r.tolerance;
   md += "## Tolerance analysis\n\n";
@@ -244,10 +256,10 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
       "1. Run the wheel at a steady {:.3g} m/s (measure it by counting encoder edges over 10 s) and "
       "record the mean ADC voltage V_a.\n2. Repeat at {:.3g} m/s for V_b.\n3. speed_m_s_per_v = "
       "({:.3g} − {:.3g})/(V_b − V_a), offset_v = V_a − {:.3g}/speed_m_s_per_v.\n\nModel values: "
-      "speed = (V − {:.5f} V) × {:.5f} m/s per V; from the ADC code n: speed = ((n + 0.5) × {:.6g} V − "
-      "{:.5f} V) × {:.5f} m/s per V. Worst static error of the calibrated model over the speed range: "
+      "speed = ({}) × {:.5f} m/s per V; from the ADC code n: speed = ({}) × {:.5f} m/s per V. Worst static error of the calibrated model over the speed range: "
       "{:.3g} m/s.\n\n",
-      ua, ub, ub, ua, ua, d.calibration.offset_v, d.calibration.speed_m_s_per_v, lsb, d.calibration.offset_v,
+      ua, ub, ub, ua, ua, MinusOffset("V", d.calibration.offset_v, 5), d.calibration.speed_m_s_per_v,
+      MinusOffset(fmt::format("(n + 0.5) × {:.6g} V", lsb), d.calibration.offset_v, 5),
       d.calibration.speed_m_s_per_v, r.calibration_residual_m_s);
   md += "## Alternatives considered\n\n| topology | cost (mean RMSE + penalties, m/s) | why it lost |\n|---|---|---|\n";
   for (const Candidate& c : r.candidates) {
@@ -312,10 +324,10 @@ std::vector<std::pair<std::string, std::string>> ReportPlots(const DesignResult&
     for (size_t i = 0; i < run.truth.size() && i < run.pll_method.speed.size(); ++i) e.push_back(run.pll_method.speed[i] - run.truth[i]);
     err.series.push_back({"PLL error", run.t, e, "#cc0000", false});
     for (const MethodResult& b : run.baselines) {
-      if (b.method == "M" && b.holes == 4096) {
+      if (b.method == "M" && b.holes == FineEncoderHoles(r.check.spec)) {
         std::vector<double> em;
         for (size_t i = 0; i < run.truth.size() && i < b.speed.size(); ++i) em.push_back(b.speed[i] - run.truth[i]);
-        err.series.push_back({"M method error, 4096 holes", run.t, em, "#729fcf", true});
+        err.series.push_back({fmt::format("M method error, {} holes", b.holes), run.t, em, "#729fcf", true});
       }
     }
     plots.emplace_back(fmt::format("error_{}.svg", run.profile), RenderSvg(err));

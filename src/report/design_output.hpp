@@ -10,7 +10,12 @@
 
 namespace tachopll {
 
-/// The validation runs of a chosen design with the M-method comparison (spec holes and 4096).
+/// The hole count of the fine encoder the report compares with: 4096 edges per wheel turn
+/// (the paper's best M-method encoder) at the spec's gearing.
+int FineEncoderHoles(const Spec& spec);
+
+/// The validation runs of a chosen design with the M-method comparison (the spec's encoder and
+/// the fine one).
 std::vector<ScenarioResult> ValidationRuns(const Spec& spec, const CircuitDesign& design,
                                            std::uint64_t seed);
 

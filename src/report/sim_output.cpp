@@ -8,6 +8,12 @@
 
 namespace tachopll {
 
+std::string MinusOffset(const std::string& variable, double offset_v, int decimals) {
+  const double shown = std::round(std::abs(offset_v) * std::pow(10.0, decimals));
+  if (shown == 0.0) return variable;
+  return fmt::format("{} {} {:.{}f} V", variable, offset_v > 0 ? "-" : "+", std::abs(offset_v), decimals);
+}
+
 std::string FormatDesignParts(const Spec& spec, const CircuitDesign& d) {
   std::string out = fmt::format("design ({}): {} {} + {} loop filter, readout {}\n", d.method,
                                 d.chip->part, d.comparator,
@@ -18,8 +24,8 @@ std::string FormatDesignParts(const Spec& spec, const CircuitDesign& d) {
     out += fmt::format("  {:<3} {:>9}  {}\n", c.ref,
                        FormatSi(c.value, c.unit == "ohm" ? "\xCE\xA9" : "F"), c.role);
   }
-  out += fmt::format("  calibration: speed = (V - {:.4f} V) x {:.5f} m/s per V\n",
-                     d.calibration.offset_v, d.calibration.speed_m_s_per_v);
+  out += fmt::format("  calibration: speed = ({}) x {:.5f} m/s per V\n",
+                     MinusOffset("V", d.calibration.offset_v, 4), d.calibration.speed_m_s_per_v);
   return out;
 }
 

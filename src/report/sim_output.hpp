@@ -9,6 +9,9 @@
 
 namespace tachopll {
 
+/// "V − 0.1234 V", "V + 0.1234 V" or "V" for a calibration offset (no "− −", no "−0").
+std::string MinusOffset(const std::string& variable, double offset_v, int decimals);
+
 /// The parts of a design, one line each ("R1 220 kΩ  VCO gain ...").
 std::string FormatDesignParts(const Spec& spec, const CircuitDesign& design);
 
