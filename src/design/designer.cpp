@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "chips/eseries.hpp"
 #include "design/hand_design.hpp"
+#include "design/parallel_for.hpp"
 #include "sim/profile.hpp"
 #include "units/engineering_notation.hpp"
 #include "window/frequency_window.hpp"
@@ -25,21 +25,6 @@ std::string TopologyName(Topology t) {
 }
 
 namespace {
-
-/// Runs fn(i) for i in [0, n) on `threads` threads; each i's result is stored by the caller at
-/// index i, so the outcome does not depend on the scheduling.
-template <typename Fn>
-void ParallelFor(int n, int threads, Fn&& fn) {
-  const int t = std::max(1, std::min(threads, n));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < t; ++k) {
-    pool.emplace_back([&, k] {
-      for (int i = k; i < n; i += t) fn(i);
-    });
-  }
-  for (int i = 0; i < n; i += t) fn(i);
-  for (std::thread& th : pool) th.join();
-}
 
 // Impedance levels. PC2 floats between edges, so its 3-state leakage droops C2: the loop runs at
 // the lowest impedance the parts allow, R3 + R4 ≥ 10 kΩ (the 4046 output drives ~1 mA) with

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
+
+#include "design/parallel_for.hpp"
 #include "sim/random.hpp"
 
 namespace tachopll {
@@ -30,8 +31,8 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
   const double spread = design.chip->part_to_part_spread;
   const double leak_max =
       design.chip->phase_comparators.at(design.comparator).tristate_leakage.value();
-  auto work = [&](int first, int step) {
-    for (int i = first; i < builds; i += step) {
+  ParallelFor(builds, threads, [&](int i) {
+    {
       NormalSource rng(seed * 1000003ull + static_cast<std::uint64_t>(i));
       auto within = [&](double tol) { return 1.0 + tol * (2.0 * rng.Uniform() - 1.0); };
       CircuitDesign b = design;
@@ -63,12 +64,7 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
         out.margin = std::min(out.margin, sc.min_phase_margin_rad);
       }
     }
-  };
-  const int n = std::max(1, std::min(threads, builds));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work, t, n);
-  work(0, n);
-  for (std::thread& t : pool) t.join();
+  });
 
   MonteCarloResult mc;
   mc.builds = builds;

@@ -1,25 +1,18 @@
 #include "report/report_html.hpp"
 
+#include <cctype>
 #include <sstream>
 #include <vector>
+
+#include "report/xml_escape.hpp"
 
 namespace tachopll {
 namespace {
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 // **bold** and `code` inside a line (after escaping).
 std::string Inline(const std::string& raw) {
-  const std::string s = Escape(raw);
+  const std::string s = XmlEscape(raw);
   std::string out;
   bool bold = false, code = false;
   for (size_t i = 0; i < s.size(); ++i) {
@@ -59,7 +52,7 @@ std::vector<std::string> Cells(const std::string& line) {
 std::string MarkdownToHtml(const std::string& md, const std::map<std::string, std::string>& svgs,
                            const std::string& title) {
   std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + Escape(title) +
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + XmlEscape(title) +
       "</title>\n<style>\nbody{font-family:sans-serif;max-width:1000px;margin:2em auto;padding:0 1em;"
       "line-height:1.45;color:#222}\ntable{border-collapse:collapse;margin:1em 0;font-size:0.9em}\n"
       "th,td{border:1px solid #bbb;padding:3px 8px;text-align:left}\nth{background:#eef}\n"
@@ -90,7 +83,7 @@ std::string MarkdownToHtml(const std::string& md, const std::map<std::string, st
       const std::string alt = l.substr(2, close - 2);
       const std::string file = l.substr(close + 2, l.find(')', close) - close - 2);
       const auto it = svgs.find(file);
-      html += "<figure>" + (it != svgs.end() ? it->second : "<p>[missing " + Escape(file) + "]</p>") +
+      html += "<figure>" + (it != svgs.end() ? it->second : "<p>[missing " + XmlEscape(file) + "]</p>") +
               "<figcaption>" + Inline(alt) + "</figcaption></figure>\n";
     } else if (l.rfind("|", 0) == 0) {
       flush();

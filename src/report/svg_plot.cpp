@@ -6,19 +6,11 @@
 #include <cmath>
 #include <limits>
 
+#include "report/xml_escape.hpp"
+
 namespace tachopll {
 namespace {
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 // "Nice" linear ticks covering [lo, hi].
 std::vector<double> Ticks(double lo, double hi, int target) {
@@ -87,11 +79,11 @@ std::string RenderSvg(const Plot& p) {
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       p.width, p.height, p.width, p.height);
-  svg += fmt::format("<text x=\"{}\" y=\"18\" font-size=\"14\" font-weight=\"bold\">{}</text>\n", left, Escape(p.title));
+  svg += fmt::format("<text x=\"{}\" y=\"18\" font-size=\"14\" font-weight=\"bold\">{}</text>\n", left, XmlEscape(p.title));
   if (p.shade_hi > p.shade_lo) {
     const double a = fx(std::max(p.shade_lo, xlo)), b = fx(std::min(p.shade_hi, xhi));
     svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#d9f0d9\"/>\n", a, top, std::max(b - a, 0.0), h);
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"#2a7a2a\">{}</text>\n", a + 4, top + 14, Escape(p.shade_label));
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"#2a7a2a\">{}</text>\n", a + 4, top + 14, XmlEscape(p.shade_label));
   }
   // Grid and ticks.
   std::vector<double> xt;
@@ -109,9 +101,9 @@ std::string RenderSvg(const Plot& p) {
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", left - 6, fy(t) + 4, TickLabel(t));
   }
   svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, top, w, h);
-  svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", left + w / 2, top + h + 34, Escape(p.x_label));
+  svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", left + w / 2, top + h + 34, XmlEscape(p.x_label));
   svg += fmt::format("<text x=\"14\" y=\"{:.2f}\" text-anchor=\"middle\" transform=\"rotate(-90 14 {:.2f})\">{}</text>\n",
-                     top + h / 2, top + h / 2, Escape(p.y_label));
+                     top + h / 2, top + h / 2, XmlEscape(p.y_label));
   // Series, decimated to at most ~1500 points each so that the file stays small.
   for (const PlotSeries& s : p.series) {
     std::string path;
@@ -128,14 +120,14 @@ std::string RenderSvg(const Plot& p) {
     svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"{3}\" stroke-width=\"2\"/>\n",
                        fx(m.x), top, top + h, m.colour);
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\" transform=\"rotate(-90 {:.2f} {:.2f})\">{}</text>\n",
-                       fx(m.x) - 4, top + h - 6, m.colour, fx(m.x) - 4, top + h - 6, Escape(m.label));
+                       fx(m.x) - 4, top + h - 6, m.colour, fx(m.x) - 4, top + h - 6, XmlEscape(m.label));
   }
   // Legend below the axis label.
   double lx = left;
   for (const PlotSeries& s : p.series) {
     svg += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" stroke-width=\"3\"{4}/>\n",
                        lx, top + h + 52, lx + 22, s.colour, s.dashed ? " stroke-dasharray=\"5,3\"" : "");
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 27, top + h + 56, Escape(s.label));
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", lx + 27, top + h + 56, XmlEscape(s.label));
     lx += 40 + 7.0 * static_cast<double>(s.label.size());
   }
   svg += "</svg>\n";
