@@ -35,11 +35,19 @@ std::string FormatSimulation(const Spec& spec, const std::vector<ScenarioResult>
     const Metrics& m = r.pll_method.metrics;
     out += fmt::format("profile {} ({}; warm-up {:.3g} s)\n", r.profile, r.description, r.warmup_s);
     out += fmt::format("  status: {}\n", r.pll.message);
-    out += fmt::format("  locked: {}{}\n", r.pll.locked() ? "yes" : "NO",
-                       r.pll.locked() ? ""
-                                      : fmt::format(" (first slip at {:.4g} s, first phase limit "
-                                                    "at {:.4g} s)",
-                                                    r.pll.first_slip_s, r.pll.first_phase_limit_s));
+    std::string why;
+    if (r.pll.first_slip_s >= 0) why += fmt::format(", first cycle slip at {:.4g} s", r.pll.first_slip_s);
+    if (r.pll.first_phase_limit_s >= 0) {
+      why += fmt::format(", XOR phase at its limit at {:.4g} s", r.pll.first_phase_limit_s);
+    }
+    out += fmt::format("  locked: {}{}\n", r.pll.locked() ? "yes" : "NO", why);
+    if (r.step_time_s >= 0 && !r.truth.empty()) {
+      const double settle = SettlingTime(r.t, r.pll_method.speed, r.step_time_s, r.truth.back(), 0.02);
+      const double motor = SettlingTime(r.t, r.truth, r.step_time_s, r.truth.back(), 0.02);
+      out += fmt::format("  settling to +/-2 % after the step at {:.4g} s: reading {}, motor itself {}\n",
+                         r.step_time_s, settle >= 0 ? fmt::format("{:.3f} s", settle) : "never",
+                         motor >= 0 ? fmt::format("{:.3f} s", motor) : "never");
+    }
     out += fmt::format(
         "  correlation {:.5f}  mean relative error {:.5f} (pointwise {:.5f})  RMSE {:.5f} m/s  "
         "max |e| {:.5f} m/s  lag {:.4f} s  effective bits {:.1f}\n",

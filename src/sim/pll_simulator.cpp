@@ -191,8 +191,8 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
   }
   if (!std::isfinite(result.min_phase_margin_rad)) result.min_phase_margin_rad = 0.0;
   result.status = SimulationStatus::kReachedEnd;
-  result.message = fmt::format("reached t = {} s: {} events ({} encoder edges, {} VCO edges), {} "
-                               "cycle slips",
+  result.message = fmt::format("reached t = {:.6g} s: {} events ({} encoder edges, {} VCO edges), "
+                               "{} cycle slips",
                                t_end, result.events, result.encoder_edges, result.vco_edges,
                                result.cycle_slips);
   return result;

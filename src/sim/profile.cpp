@@ -32,8 +32,8 @@ Profile Profile::Square(MetresPerSecond low, MetresPerSecond high, Second period
   p.period_ = period.value();
   p.duration_ = duration;
   p.breakpoints_ = HalfPeriods(p.period_, duration.value());
-  p.description_ = fmt::format("square {} / {} m/s, period {} s, {} s", p.a_, p.b_, p.period_,
-                               duration.value());
+  p.description_ = fmt::format("square {:.4g} / {:.4g} m/s, period {:.4g} s, {:.4g} s", p.a_, p.b_,
+                               p.period_, duration.value());
   return p;
 }
 
@@ -42,8 +42,8 @@ Profile Profile::Triangle(MetresPerSecond low, MetresPerSecond high, Second peri
   Profile p = Square(low, high, period, duration);
   p.kind_ = Kind::kTriangle;
   p.name_ = "triangle";
-  p.description_ = fmt::format("triangle {} .. {} m/s, period {} s, {} s", p.a_, p.b_, p.period_,
-                               duration.value());
+  p.description_ = fmt::format("triangle {:.4g} .. {:.4g} m/s, period {:.4g} s, {:.4g} s", p.a_,
+                               p.b_, p.period_, duration.value());
   return p;
 }
 
@@ -57,8 +57,8 @@ Profile Profile::Chirp(MetresPerSecond mean, MetresPerSecond amplitude, Hertz f_
   p.f0_ = f_start.value();
   p.f1_ = f_end.value();
   p.duration_ = duration;
-  p.description_ = fmt::format("chirp {} +/- {} m/s, {} to {} Hz over {} s", p.a_, p.b_, p.f0_,
-                               p.f1_, duration.value());
+  p.description_ = fmt::format("chirp {:.4g} +/- {:.4g} m/s, {:.4g} to {:.4g} Hz over {:.4g} s",
+                               p.a_, p.b_, p.f0_, p.f1_, duration.value());
   return p;
 }
 
@@ -71,8 +71,8 @@ Profile Profile::Step(MetresPerSecond from, MetresPerSecond to, Second at, Secon
   p.f0_ = at.value();
   p.duration_ = duration;
   if (at.value() > 0 && at < duration) p.breakpoints_ = {at.value()};
-  p.description_ = fmt::format("step {} -> {} m/s at {} s, {} s", p.a_, p.b_, p.f0_,
-                               duration.value());
+  p.description_ = fmt::format("step {:.4g} -> {:.4g} m/s at {:.4g} s, {:.4g} s", p.a_, p.b_,
+                               p.f0_, duration.value());
   return p;
 }
 
@@ -86,7 +86,7 @@ Profile Profile::Table(std::string name, std::vector<std::pair<double, double>> 
   for (const auto& [t, v] : p.table_) {
     if (t > 0 && t < duration.value()) p.breakpoints_.push_back(t);
   }
-  p.description_ = fmt::format("{}: {} points, {} s", p.name_, p.table_.size(), duration.value());
+  p.description_ = fmt::format("{}: {} points, {:.4g} s", p.name_, p.table_.size(), duration.value());
   return p;
 }
 

@@ -49,6 +49,9 @@ ScenarioResult RunScenario(const Spec& spec, const PllCircuit& circuit, const Pr
   ScenarioResult r;
   r.profile = profile.name();
   r.description = profile.description();
+  if (profile.kind() == Profile::Kind::kStep && !profile.breakpoints().empty()) {
+    r.step_time_s = profile.breakpoints().front();
+  }
   const double duration = profile.duration().value();
   const double fs = spec.adc.sample_rate.value();
   const double ts = 1.0 / fs;

@@ -42,6 +42,7 @@ struct ScenarioResult {
   PoseDrift drift;
   std::vector<MethodResult> baselines;
   double warmup_s{0.0};
+  double step_time_s{-1.0};  ///< the step instant of a step profile (−1 otherwise)
 };
 
 /// The warm-up before t = 0 that lets the circuit settle (s): 30 input periods at r(0) and
