@@ -82,7 +82,10 @@ std::string FirstDifference(const std::string& a, const std::string& b) {
   }
 }
 
-void CheckSample(const std::string& stem) {
+// Runs `tachopll design` on designs/<stem>.json and returns every difference from the golden
+// reports/<stem>/, as readable lines (empty: it matches).
+std::vector<std::string> CheckSample(const std::string& stem) {
+  std::vector<std::string> failures;
   const fs::path golden_dir = test::SourcePath("reports/" + stem);
   const fs::path out = fs::temp_directory_path() / ("tachopll_golden_" + stem);
   fs::remove_all(out);
@@ -90,35 +93,63 @@ void CheckSample(const std::string& stem) {
                           " design designs/" + stem + ".json --out " + out.string() + " > /dev/null 2>&1";
   const int status = std::system(cmd.c_str());
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (!fs::exists(out / "design.json")) return {"no design.json written (exit " + std::to_string(code) + ")"};
   const json golden = json::parse(test::ReadFile((golden_dir / "design.json").string()));
   const json now = json::parse(test::ReadFile((out / "design.json").string()));
   const json table = json::parse(test::ReadFile(test::SourcePath("tests/golden/tolerances.json")));
-  CHECK(code == (golden["meets_spec"].get<bool>() ? 0 : 1));
+  const int expected = golden["meets_spec"].get<bool>() ? 0 : 1;
+  if (code != expected) failures.push_back("exit " + std::to_string(code) + ", golden " + std::to_string(expected));
   std::vector<std::string> diffs;
   Compare(golden, now, "", table, diffs);
-  std::string report;
-  for (size_t i = 0; i < diffs.size() && i < 25; ++i) report += "  " + diffs[i] + "\n";
-  INFO("design.json differs from reports/" << stem << "/design.json (" << diffs.size()
-                                           << " differences; scripts/update-goldens regenerates):\n" << report);
-  CHECK(diffs.empty());
+  for (size_t i = 0; i < diffs.size() && i < 25; ++i) failures.push_back("design.json " + diffs[i]);
+  if (diffs.size() > 25) failures.push_back("design.json: " + std::to_string(diffs.size() - 25) + " more differences");
   for (const auto& entry : fs::directory_iterator(golden_dir)) {
     const std::string name = entry.path().filename().string();
     if (name == "design.json") continue;
-    INFO(stem << "/" << name);
-    REQUIRE(fs::exists(out / name));
+    if (!fs::exists(out / name)) {
+      failures.push_back(name + ": not written");
+      continue;
+    }
     const std::string d = FirstDifference(test::ReadFile(entry.path().string()), test::ReadFile((out / name).string()));
-    INFO("first difference at " << d);
-    CHECK(d.empty());
+    if (!d.empty()) failures.push_back(name + " differs at " + d);
   }
+  return failures;
+}
+
+std::string Describe(const std::string& stem, const std::vector<std::string>& failures) {
+  std::string text = "reports/" + stem + " differs from a fresh `tachopll design` (after a "
+                     "deliberate change, scripts/update-goldens regenerates it):\n";
+  for (const std::string& f : failures) text += "  " + f + "\n";
+  return text;
 }
 
 }  // namespace
 
-TEST_CASE("golden: pioneer-2dx") { CheckSample("pioneer-2dx"); }
-TEST_CASE("golden: hobby-2wd-20slot") { CheckSample("hobby-2wd-20slot"); }
-TEST_CASE("golden: geared-motor-12ppr") { CheckSample("geared-motor-12ppr"); }
-TEST_CASE("golden: fast-amr-500line") { CheckSample("fast-amr-500line"); }
-TEST_CASE("golden: infeasible-fast-loop") { CheckSample("infeasible-fast-loop"); }
+TEST_CASE("golden: pioneer-2dx") {
+  const std::vector<std::string> failures = CheckSample("pioneer-2dx");
+  INFO(Describe("pioneer-2dx", failures));
+  CHECK(failures.empty());
+}
+TEST_CASE("golden: hobby-2wd-20slot") {
+  const std::vector<std::string> failures = CheckSample("hobby-2wd-20slot");
+  INFO(Describe("hobby-2wd-20slot", failures));
+  CHECK(failures.empty());
+}
+TEST_CASE("golden: geared-motor-12ppr") {
+  const std::vector<std::string> failures = CheckSample("geared-motor-12ppr");
+  INFO(Describe("geared-motor-12ppr", failures));
+  CHECK(failures.empty());
+}
+TEST_CASE("golden: fast-amr-500line") {
+  const std::vector<std::string> failures = CheckSample("fast-amr-500line");
+  INFO(Describe("fast-amr-500line", failures));
+  CHECK(failures.empty());
+}
+TEST_CASE("golden: infeasible-fast-loop") {
+  const std::vector<std::string> failures = CheckSample("infeasible-fast-loop");
+  INFO(Describe("infeasible-fast-loop", failures));
+  CHECK(failures.empty());
+}
 
 TEST_CASE("golden: every sample in designs/ has a golden") {
   for (const auto& entry : fs::directory_iterator(test::SourcePath("designs"))) {
