@@ -40,19 +40,17 @@ constexpr const char* kUsage =
     "commands:\n"
     "  check SPEC... [--json]   validate specs, derive the frequency window, say whether a design\n"
     "                           can exist and why (exit 0 all feasible, 1 any infeasible, 2 bad input)\n"
-    "\n"
+    "  design SPEC [--out DIR] [--seed N] [--builds N]\n"
+    "                           optimise the parts, snap to E-series, validate by simulation and\n"
+    "                           tolerance analysis, write design.json, report.md, report.html,\n"
+    "                           bom.csv, netlist.cir (exit 0 meets the spec, 1 infeasible or fails)\n"
     "  simulate SPEC_OR_DESIGN [--profile NAME|FILE.csv] [--duration S] [--csv OUT] [--seed N]\n"
     "                           transient simulation of a design (a spec is designed first)\n"
     "  compare SPEC [--holes 38,128,...] [--window S] [--json] [--seed N]\n"
     "                           the reference paper's experiment: the PLL against the M, T, M/T\n"
     "                           methods and a tracking PLL at each hole count\n"
     "\n"
-    "  tachopll --help | --version | <command> --help\n"
-    "\n"
-    "  design SPEC [--out DIR] [--seed N] [--builds N]\n"
-    "                           optimise the parts, snap to E-series, validate by simulation and\n"
-    "                           tolerance analysis, write design.json, report.md, bom.csv,\n"
-    "                           netlist.cir (exit 0 meets the spec, 1 infeasible or fails)\n";
+    "  tachopll --help | --version | <command> --help\n";
 
 constexpr const char* kDesignUsage =
     "usage: tachopll design SPEC [--out DIR] [--seed N] [--builds N]\n"
