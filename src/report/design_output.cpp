@@ -218,7 +218,7 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
     const Metrics& m = run.pll_method.metrics;
     md += fmt::format("| {} | PLL | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | {} |\n", run.profile,
                       s.encoder.holes, m.correlation, m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
-                      m.lag_s, run.pll.locked() ? "yes" : "NO");
+                      Rounded(m.lag_s, 4), run.pll.locked() ? "yes" : "NO");
     std::vector<int> holes_list{s.encoder.holes};
     if (FineEncoderHoles(s) != s.encoder.holes) holes_list.push_back(FineEncoderHoles(s));
     for (const char* method : {"M", "T"}) {
@@ -227,7 +227,7 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
         if (!b) continue;
         md += fmt::format("| {} | {} | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | - |\n", run.profile, method,
                           holes, b->metrics.correlation, b->metrics.mean_relative_error, b->metrics.rmse_m_s,
-                          b->metrics.max_abs_error_m_s, b->metrics.lag_s);
+                          b->metrics.max_abs_error_m_s, Rounded(b->metrics.lag_s, 4));
       }
     }
   }
@@ -383,7 +383,7 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
   }
   for (const ProfileScore& s : r.chosen.scores) {
     out += fmt::format("  {:<9} RMSE {:.4f} m/s, mean rel. error {:.5f}, lag {:.4f} s, {}\n", s.profile,
-                       s.metrics.rmse_m_s, s.metrics.mean_relative_error, s.metrics.lag_s,
+                       s.metrics.rmse_m_s, s.metrics.mean_relative_error, Rounded(s.metrics.lag_s, 4),
                        s.locked ? "locked" : "OUT OF LOCK");
   }
   out += fmt::format("  tolerance: yield {:.1f} % of {} builds, worst RMSE {:.4f} m/s\n", 100 * r.tolerance.yield,

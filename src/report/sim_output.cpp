@@ -52,7 +52,7 @@ std::string FormatSimulation(const Spec& spec, const std::vector<ScenarioResult>
         "  correlation {:.5f}  mean relative error {:.5f} (pointwise {:.5f})  RMSE {:.5f} m/s  "
         "max |e| {:.5f} m/s  lag {:.4f} s  effective bits {:.1f}\n",
         m.correlation, m.mean_relative_error, m.mean_relative_error_pointwise, m.rmse_m_s,
-        m.max_abs_error_m_s, m.lag_s, m.effective_bits);
+        m.max_abs_error_m_s, Rounded(m.lag_s, 4), m.effective_bits);
     if (spec.robot.wheelbase) {
       out += fmt::format(
           "  dead-reckoning drift over the run (this wheel's error, the other exact): distance "
@@ -98,7 +98,7 @@ std::string FormatCompare(const Spec& spec, const CircuitDesign& d,
       out += fmt::format("  {:<13} {:>5}  {:>11.5f}  {:>9.5f}  {:>10.5f}  {:>10.5f}  {:>8.4f}  {}\n",
                          row.method, row.holes, row.metrics.correlation,
                          row.metrics.mean_relative_error, row.metrics.rmse_m_s,
-                         row.metrics.max_abs_error_m_s, row.metrics.lag_s,
+                         row.metrics.max_abs_error_m_s, Rounded(row.metrics.lag_s, 4),
                          row.method == "PLL" ? (row.locked ? "yes" : "NO") : "-");
     }
   }

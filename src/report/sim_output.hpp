@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -8,6 +9,12 @@
 #include "sim/scenario.hpp"
 
 namespace tachopll {
+
+/// x rounded to `decimals` for printing, without a "-0" (−0.0 + 0.0 is +0.0).
+inline double Rounded(double x, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(x * scale) / scale + 0.0;
+}
 
 /// "V − 0.1234 V", "V + 0.1234 V" or "V" for a calibration offset (no "− −", no "−0").
 std::string MinusOffset(const std::string& variable, double offset_v, int decimals);
