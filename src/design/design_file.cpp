@@ -72,8 +72,27 @@ std::vector<InputProblem> CheckPartRanges(const ChipModel& chip, const VcoParts&
   return problems;
 }
 
+namespace {
+
+LoadedDesign LoadDesignDocument(const std::string& path, const json& doc, const ChipLibrary& chips);
+
+}  // namespace
+
 LoadedDesign LoadDesignFile(const std::string& path, const ChipLibrary& chips) {
   const json doc = ParseJson(path);
+  // A value of the wrong JSON type deep in the file (say "pll": 5) surfaces as a json type error;
+  // it is bad input like any other.
+  try {
+    return LoadDesignDocument(path, doc, chips);
+  } catch (const json::exception& e) {
+    throw InputError(path, {{"", std::string("malformed design file: ") + e.what(), "",
+                             "a design.json as tachopll design writes it"}});
+  }
+}
+
+namespace {
+
+LoadedDesign LoadDesignDocument(const std::string& path, const json& doc, const ChipLibrary& chips) {
   std::vector<InputProblem> problems;
   if (!doc.is_object()) throw InputError(path, {{"", "a design must be a JSON object", "", ""}});
   LoadedDesign out;
@@ -183,5 +202,7 @@ LoadedDesign LoadDesignFile(const std::string& path, const ChipLibrary& chips) {
   if (d.calibration.speed_m_s_per_v == 0.0) d.calibration = TwoPointCalibration(out.spec, d);
   return out;
 }
+
+}  // namespace
 
 }  // namespace tachopll

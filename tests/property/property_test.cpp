@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "chips/eseries.hpp"
+#include "design/design_file.hpp"
 #include "design/designer.hpp"
 #include "design/loop_analysis.hpp"
 #include "sim/pll_simulator.hpp"
@@ -168,7 +169,14 @@ TEST_CASE("property: inputs the fuzzers found stay handled (tests/data/fuzz-regr
     const std::string text = test::ReadFile(entry.path().string());
     ++files;
     INFO(entry.path().filename().string());
-    if (entry.path().extension() == ".csv") {
+    if (entry.path().filename().string().rfind("design-", 0) == 0) {
+      try {
+        LoadDesignFile(entry.path().string(), ChipLibrary::Builtin());
+        SUCCEED();
+      } catch (const InputError& e) {
+        CHECK_FALSE(e.problems().empty());
+      }
+    } else if (entry.path().extension() == ".csv") {
       try {
         const Profile p = ParseProfileCsv(text, "f.csv");
         CHECK(std::isfinite(p.Speed(Second(0.5)).value()));
