@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -252,8 +253,10 @@ class ObjectReader {
       int d = EditDistance(word, c);
       // Case-only differences are the most likely typo.
       std::string lower_w = word, lower_c = c;
-      std::transform(lower_w.begin(), lower_w.end(), lower_w.begin(), ::tolower);
-      std::transform(lower_c.begin(), lower_c.end(), lower_c.begin(), ::tolower);
+      // Through unsigned char: tolower of a negative char (a UTF-8 byte) is undefined.
+      const auto lower = [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); };
+      std::transform(lower_w.begin(), lower_w.end(), lower_w.begin(), lower);
+      std::transform(lower_c.begin(), lower_c.end(), lower_c.begin(), lower);
       if (lower_w == lower_c) d = 0;
       if (d < best_distance) {
         best_distance = d;
