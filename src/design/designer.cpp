@@ -195,8 +195,20 @@ std::vector<Excess> Violations(const Context& c, const CircuitDesign& d) {
 }
 
 double CostOf(const Context& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out) {
-  const std::vector<ProfileScore> scores = c.evaluator.Score(BuildCircuit(c.spec, d));
-  double cost = c.evaluator.Cost(scores);
+  const PllCircuit circuit = BuildCircuit(c.spec, d);
+  const std::vector<ProfileScore> scores = c.evaluator.Score(circuit);
+  std::vector<ProfileScore> scored = scores;
+  if (d.comparator == "PC2") {
+    // Robustness to the 3-state leakage (the datasheet maximum, either sign), where it hurts
+    // most: the hold at the lowest speed, whose edges are furthest apart (the last profile but one).
+    const double leak = c.chip.phase_comparators.at("PC2").tristate_leakage.value();
+    for (double sign : {-1.0, 1.0}) {
+      PllCircuit corner = circuit;
+      corner.pc2_leakage = Ampere(sign * leak);
+      scored.push_back(c.evaluator.ScoreProfile(corner, c.evaluator.profiles().size() - 2));
+    }
+  }
+  double cost = c.evaluator.Cost(scored);
   for (const Excess& e : Violations(c, d)) cost += c.spec.motion.max_speed.value() * e.amount;
   if (scores_out) *scores_out = scores;
   return cost;
@@ -350,6 +362,14 @@ Candidate Score(const Context& c, const CircuitDesign& d, Topology t) {
 
 }  // namespace
 
+std::vector<Profile> DesignProfiles(const Spec& spec, const FrequencyWindow& w) {
+  std::vector<Profile> p = StandardProfiles(spec, w);
+  const double vmin = spec.motion.min_speed.value(), vmax = spec.motion.max_speed.value();
+  p.push_back(Profile::Table("hold-min-speed", {{0.0, vmin}, {2.0, vmin}}, Second(2.0)));
+  p.push_back(Profile::Table("hold-max-speed", {{0.0, vmax}, {1.0, vmax}}, Second(1.0)));
+  return p;
+}
+
 double CalibrationResidual(const Spec& spec, const CircuitDesign& d) {
   double worst = 0.0;
   const double vmin = spec.motion.min_speed.value(), vmax = spec.motion.max_speed.value();
@@ -373,7 +393,7 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
   if (!r.feasible) return r;
 
   const FrequencyWindow& w = r.check.window;
-  const std::vector<Profile> profiles = StandardProfiles(spec, w);
+  const std::vector<Profile> profiles = DesignProfiles(spec, w);
   const Evaluator evaluator(spec, profiles, options.seed);
   Context c{spec, *r.check.chip, w, evaluator, spec.pll.supply,
             ParseESeries(spec.parts.resistor_series).value_or(ESeries::kE24),
@@ -435,15 +455,21 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
     if (cost > r.chosen.cost) r.alternatives.emplace_back(d, cost);
   }
 
-  r.nominal_pass = MeetsRequirements(spec, r.chosen.scores);
+  // The extra check outside the optimisation: lock at the spec's acceleration limits.
+  const std::vector<Profile> extra{NamedProfile("ramp", spec, w)};
+  const Evaluator extra_evaluator(spec, extra, options.seed);
+  r.extra_scores = extra_evaluator.Score(BuildCircuit(spec, r.chosen.snapped));
+  std::vector<ProfileScore> all = r.chosen.scores;
+  all.insert(all.end(), r.extra_scores.begin(), r.extra_scores.end());
+  r.nominal_pass = MeetsRequirements(spec, all);
   for (const std::string& v : r.chosen.violations) r.reasons.push_back("warning: " + v);
-  for (const ProfileScore& s : r.chosen.scores) {
+  for (const ProfileScore& s : all) {
     if (!s.locked) r.reasons.push_back(fmt::format("fails: loses lock on the {} profile ({} cycle slips)", s.profile, s.cycle_slips));
     if (s.metrics.rmse_m_s > spec.requirements.max_error.value()) {
       r.reasons.push_back(fmt::format("fails: RMSE {:.4g} m/s on the {} profile exceeds requirements.max_error_m_s {} m/s",
                                       s.metrics.rmse_m_s, s.profile, spec.requirements.max_error.value()));
     }
-    if (s.metrics.lag_s > spec.requirements.max_lag.value()) {
+    if (!s.steady && s.metrics.lag_s > spec.requirements.max_lag.value()) {
       r.reasons.push_back(fmt::format("fails: lag {:.3g} s on the {} profile exceeds requirements.max_lag_s {} s",
                                       s.metrics.lag_s, s.profile, spec.requirements.max_lag.value()));
     }

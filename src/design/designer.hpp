@@ -10,6 +10,7 @@
 #include "design/monte_carlo.hpp"
 #include "design/nlopt_minimizer.hpp"
 #include "design/spec_check.hpp"
+#include "sim/profile.hpp"
 
 namespace tachopll {
 
@@ -53,6 +54,9 @@ struct DesignResult {
   std::vector<std::pair<CircuitDesign, double>> alternatives;  ///< runner-up E-series sets, cost
   Candidate hand;                       ///< the datasheet-procedure design, same scoring
   MonteCarloResult tolerance;
+  /// The chosen design on the check outside the optimisation: the ramp at the spec's
+  /// acceleration limits (lock held at max accel/decel).
+  std::vector<ProfileScore> extra_scores;
   bool nominal_pass{false};
   bool meets_spec{false};
   double calibration_residual_m_s{0.0};  ///< worst static error after two-point calibration
@@ -66,6 +70,12 @@ struct DesignResult {
 /// @throws InputError for bad input (as CheckSpec).
 DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLibrary& chips,
                        const DesignOptions& options);
+
+/// The profiles a design is optimised and toleranced on: square, triangle and chirp (the spec's
+/// or the defaults), plus steady holds at the lowest speed (2 s: the sampled PC2 loop and the
+/// XOR's phase limit are tested where they are weakest) and at the highest (1 s: the ripple and
+/// the VCO's top).
+std::vector<Profile> DesignProfiles(const Spec& spec, const FrequencyWindow& window);
 
 /// The worst static error of the two-point calibration over the speed range (m/s).
 double CalibrationResidual(const Spec& spec, const CircuitDesign& design);

@@ -36,30 +36,34 @@ Evaluator::Evaluator(const Spec& spec, const std::vector<Profile>& profiles, std
 }
 
 std::vector<ProfileScore> Evaluator::Score(const PllCircuit& circuit) const {
-  const PllSimulator sim(circuit);
   std::vector<ProfileScore> out;
-  const double ts = 1.0 / spec_.adc.sample_rate.value();
-  for (size_t i = 0; i < prepared_.size(); ++i) {
-    const Prepared& q = prepared_[i];
-    PllRunOptions o;
-    o.t_begin = Second(q.t_begin);
-    o.t_end = Second(q.t_end);
-    o.initial_frequency_hz = q.initial_frequency_hz;
-    o.max_events = 50'000'000;
-    const PllRunResult r = sim.Run(q.edges, o);
-    std::vector<double> measured;
-    measured.reserve(r.samples.size());
-    for (const PllSample& s : r.samples) measured.push_back(s.speed);
-    ProfileScore score;
-    score.profile = profiles_[i].name();
-    score.metrics = ComputeMetrics(q.truth, measured, ts, spec_.motion.min_speed.value(),
-                                   std::min(1.0, q.t_end / 4));
-    score.locked = r.locked() && r.status == SimulationStatus::kReachedEnd;
-    score.cycle_slips = r.cycle_slips;
-    score.min_phase_margin_rad = r.min_phase_margin_rad;
-    out.push_back(score);
-  }
+  for (size_t i = 0; i < prepared_.size(); ++i) out.push_back(ScoreProfile(circuit, i));
   return out;
+}
+
+ProfileScore Evaluator::ScoreProfile(const PllCircuit& circuit, size_t i) const {
+  const PllSimulator sim(circuit);
+  const double ts = 1.0 / spec_.adc.sample_rate.value();
+  const Prepared& q = prepared_[i];
+  PllRunOptions o;
+  o.t_begin = Second(q.t_begin);
+  o.t_end = Second(q.t_end);
+  o.initial_frequency_hz = q.initial_frequency_hz;
+  o.max_events = 50'000'000;
+  const PllRunResult r = sim.Run(q.edges, o);
+  std::vector<double> measured;
+  measured.reserve(r.samples.size());
+  for (const PllSample& s : r.samples) measured.push_back(s.speed);
+  ProfileScore score;
+  score.profile = profiles_[i].name();
+  score.metrics = ComputeMetrics(q.truth, measured, ts, spec_.motion.min_speed.value(),
+                                 std::min(1.0, q.t_end / 4));
+  score.locked = r.locked() && r.status == SimulationStatus::kReachedEnd;
+  score.cycle_slips = r.cycle_slips;
+  score.min_phase_margin_rad = r.min_phase_margin_rad;
+  const auto [lo, hi] = std::minmax_element(q.truth.begin(), q.truth.end());
+  score.steady = *hi - *lo < 1e-6 * spec_.motion.max_speed.value();
+  return score;
 }
 
 double Evaluator::Cost(const std::vector<ProfileScore>& scores) const {
@@ -73,7 +77,7 @@ double Evaluator::Cost(const std::vector<ProfileScore>& scores) const {
     if (s.min_phase_margin_rad > 0.0 && s.min_phase_margin_rad < kMinPhaseMarginRad) {
       cost += vmax * (kMinPhaseMarginRad - s.min_phase_margin_rad) / kMinPhaseMarginRad;
     }
-    if (s.metrics.lag_s > spec_.requirements.max_lag.value()) {
+    if (!s.steady && s.metrics.lag_s > spec_.requirements.max_lag.value()) {
       cost += vmax * (s.metrics.lag_s - spec_.requirements.max_lag.value());
     }
   }

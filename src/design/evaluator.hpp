@@ -19,6 +19,7 @@ struct ProfileScore {
   bool locked{true};
   int cycle_slips{0};
   double min_phase_margin_rad{0.0};
+  bool steady{false};  ///< the true speed is constant: lag and correlation mean nothing there
 };
 
 /// Scores circuits on the spec's validation profiles. The motion and the encoder edges do not
@@ -29,6 +30,8 @@ class Evaluator {
 
   /// The score of a circuit on every profile.
   std::vector<ProfileScore> Score(const PllCircuit& circuit) const;
+  /// The score of a circuit on profile `index` alone.
+  ProfileScore ScoreProfile(const PllCircuit& circuit, size_t index) const;
 
   /// One number to minimise: the mean RMSE (m/s) over the profiles, plus max_speed per cycle
   /// slip and per profile out of lock (a wrong reading for a while, and a marginal loop), plus

@@ -13,7 +13,7 @@ bool MeetsRequirements(const Spec& spec, const std::vector<ProfileScore>& scores
   for (const ProfileScore& s : scores) {
     if (!s.locked) return false;
     if (s.metrics.rmse_m_s > spec.requirements.max_error.value()) return false;
-    if (s.metrics.lag_s > spec.requirements.max_lag.value()) return false;
+    if (!s.steady && s.metrics.lag_s > spec.requirements.max_lag.value()) return false;
   }
   return true;
 }
@@ -59,7 +59,7 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
       out.margin = 1e9;
       for (const ProfileScore& sc : scores) {
         out.rmse = std::max(out.rmse, sc.metrics.rmse_m_s);
-        out.lag = std::max(out.lag, sc.metrics.lag_s);
+        if (!sc.steady) out.lag = std::max(out.lag, sc.metrics.lag_s);
         out.locked = out.locked && sc.locked;
         out.margin = std::min(out.margin, sc.min_phase_margin_rad);
       }

@@ -114,6 +114,7 @@ json DesignJson(const DesignResult& r, const json& spec_json, const std::vector<
   for (const ScenarioResult& run : runs) {
     validation.push_back(MetricsJson(run.profile, run.pll_method.metrics, run.pll.locked()));
   }
+  for (const ProfileScore& s : r.extra_scores) validation.push_back(MetricsJson(s.profile, s.metrics, s.locked));
   j["validation"] = validation;
   json comparison = json::array();
   for (const ScenarioResult& run : runs) {
@@ -231,6 +232,16 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
       }
     }
   }
+  for (const ProfileScore& x : r.extra_scores) {
+    const Metrics& m = x.metrics;
+    md += fmt::format("| {} | PLL | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | {} |\n", x.profile,
+                      s.encoder.holes, m.correlation, m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
+                      Rounded(m.lag_s, 4), x.locked ? "yes" : "NO");
+  }
+  md += fmt::format("\nramp: up and down at the spec's acceleration limits; hold-min-speed and "
+                    "hold-max-speed: 2 s at {} and {} m/s (their RMSE is the ripple and quantisation "
+                    "left in the reading; correlation is meaningless at constant speed).\n",
+                    s.motion.min_speed.value(), s.motion.max_speed.value());
   md += fmt::format("\nM: rising edges counted in windows of 1/adc.sample_rate_hz; {} holes is the "
                     "fine encoder of the paper's comparison (4096 edges per wheel turn). T: both edges "
                     "timed with a 1 MHz timer, as a microcontroller capture unit does.\n\n",
@@ -381,8 +392,10 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
   for (const Component& c : r.components) {
     out += fmt::format("  {:<3} {:>9}  {}\n", c.ref, FormatSi(c.value, Symbol(c)), c.role);
   }
-  for (const ProfileScore& s : r.chosen.scores) {
-    out += fmt::format("  {:<9} RMSE {:.4f} m/s, mean rel. error {:.5f}, lag {:.4f} s, {}\n", s.profile,
+  std::vector<ProfileScore> all = r.chosen.scores;
+  all.insert(all.end(), r.extra_scores.begin(), r.extra_scores.end());
+  for (const ProfileScore& s : all) {
+    out += fmt::format("  {:<14} RMSE {:.4f} m/s, mean rel. error {:.5f}, lag {:.4f} s, {}\n", s.profile,
                        s.metrics.rmse_m_s, s.metrics.mean_relative_error, Rounded(s.metrics.lag_s, 4),
                        s.locked ? "locked" : "OUT OF LOCK");
   }

@@ -66,7 +66,8 @@ TEST_CASE("design: the Pioneer result is feasible, every part an E-series value 
   CHECK(v.c1 >= chip.C1Min(r.chosen.snapped.vdd));
   CHECK(v.c1.value() <= chip.c1.max);
   CHECK(r.tolerance.builds == 100);
-  CHECK(r.chosen.scores.size() == 3);
+  CHECK(r.chosen.scores.size() == 5);  // square, triangle, chirp, hold at min and at max speed
+  CHECK(r.extra_scores.size() == 1);   // the ramp at the acceleration limits
 }
 
 TEST_CASE("design: the optimiser is never worse than the datasheet procedure") {
