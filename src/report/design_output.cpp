@@ -114,6 +114,12 @@ json DesignJson(const DesignResult& r, const json& spec_json, const std::vector<
   for (const ScenarioResult& run : runs) {
     validation.push_back(MetricsJson(run.profile, run.pll_method.metrics, run.pll.locked()));
   }
+  for (const ProfileScore& s : r.chosen.scores) {
+    if (!s.steady) continue;
+    json hold = MetricsJson(s.profile, s.metrics, s.locked);
+    hold["steady"] = true;  // constant speed: correlation and lag carry no meaning
+    validation.push_back(hold);
+  }
   for (const ProfileScore& s : r.extra_scores) validation.push_back(MetricsJson(s.profile, s.metrics, s.locked));
   j["validation"] = validation;
   json comparison = json::array();
@@ -232,15 +238,22 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
       }
     }
   }
-  for (const ProfileScore& x : r.extra_scores) {
-    const Metrics& m = x.metrics;
-    md += fmt::format("| {} | PLL | {} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.4f} | {} |\n", x.profile,
-                      s.encoder.holes, m.correlation, m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
-                      Rounded(m.lag_s, 4), x.locked ? "yes" : "NO");
+  std::vector<ProfileScore> more;
+  for (const ProfileScore& x : r.chosen.scores) {
+    if (x.steady) more.push_back(x);
   }
-  md += fmt::format("\nramp: up and down at the spec's acceleration limits; hold-min-speed and "
-                    "hold-max-speed: 2 s at {} and {} m/s (their RMSE is the ripple and quantisation "
-                    "left in the reading; correlation is meaningless at constant speed).\n",
+  more.insert(more.end(), r.extra_scores.begin(), r.extra_scores.end());
+  for (const ProfileScore& x : more) {
+    const Metrics& m = x.metrics;
+    md += fmt::format("| {} | PLL | {} | {} | {:.5f} | {:.5f} | {:.5f} | {} | {} |\n", x.profile,
+                      s.encoder.holes, x.steady ? "-" : fmt::format("{:.5f}", m.correlation),
+                      m.mean_relative_error, m.rmse_m_s, m.max_abs_error_m_s,
+                      x.steady ? "-" : fmt::format("{:.4f}", Rounded(m.lag_s, 4)), x.locked ? "yes" : "NO");
+  }
+  md += fmt::format("\nhold-min-speed and hold-max-speed: 2 s at {} m/s and 1 s at {} m/s (their "
+                    "RMSE is the ripple and quantisation left in the reading; correlation and lag "
+                    "mean nothing at constant speed); ramp: up and down at the spec's acceleration "
+                    "limits.\n",
                     s.motion.min_speed.value(), s.motion.max_speed.value());
   md += fmt::format("\nM: rising edges counted in windows of 1/adc.sample_rate_hz; {} holes is the "
                     "fine encoder of the paper's comparison (4096 edges per wheel turn). T: both edges "
