@@ -450,9 +450,21 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
     r.reasons.push_back("note: the datasheet-procedure design scored better than the optimiser's; it is kept");
   }
   std::sort(pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  // The runner-up sets, each once (rounding an exact series value down and up gives it twice).
+  auto same_parts = [&](const CircuitDesign& a, const CircuitDesign& b) {
+    const std::vector<Component> ca = a.Components(spec), cb = b.Components(spec);
+    if (ca.size() != cb.size() || a.comparator != b.comparator) return false;
+    for (size_t i = 0; i < ca.size(); ++i) {
+      if (ca[i].ref != cb[i].ref || ca[i].value != cb[i].value) return false;
+    }
+    return true;
+  };
   for (const auto& [d, cost] : pool) {
     if (r.alternatives.size() >= 3) break;
-    if (cost > r.chosen.cost) r.alternatives.emplace_back(d, cost);
+    if (same_parts(d, r.chosen.snapped)) continue;
+    bool seen = false;
+    for (const auto& [other, other_cost] : r.alternatives) seen = seen || same_parts(d, other);
+    if (!seen) r.alternatives.emplace_back(d, cost);
   }
 
   // The extra check outside the optimisation: lock at the spec's acceleration limits.

@@ -154,6 +154,16 @@ json DesignJson(const DesignResult& r, const json& spec_json, const std::vector<
                           {"scores", scores}});
   }
   j["candidates"] = candidates;
+  json alternatives = json::array();
+  for (const auto& [alt, cost] : r.alternatives) {
+    json parts = json::object();
+    for (const Component& c : alt.Components(r.check.spec)) parts[c.ref] = c.value;
+    alternatives.push_back({{"cost", cost},
+                            {"phase_comparator", alt.comparator},
+                            {"loop_filter", alt.filter.kind == LoopFilterKind::kRc ? "rc" : "lag-lead"},
+                            {"parts", parts}});
+  }
+  j["alternatives"] = alternatives;
   j["hand_design"] = {{"topology", TopologyName(r.hand.topology)}, {"cost", r.hand.cost}};
   j["tradeoff"] = r.tradeoff;
   return j;
@@ -299,6 +309,17 @@ std::string ReportMarkdown(const DesignResult& r, const std::vector<ScenarioResu
   }
   md += fmt::format("| datasheet procedure ({}) | {:.5g} | the optimiser's result is never worse |\n",
                     TopologyName(r.hand.topology), r.hand.cost);
+  if (!r.alternatives.empty()) {
+    md += "\nThe next best E-series sets (if a part of the chosen set is out of stock):\n\n"
+          "| cost | comparator | parts |\n|---|---|---|\n";
+    for (const auto& [alt, cost] : r.alternatives) {
+      std::string parts;
+      for (const Component& c : alt.Components(s)) {
+        parts += fmt::format("{}{} {}", parts.empty() ? "" : ", ", c.ref, FormatSi(c.value, Symbol(c)));
+      }
+      md += fmt::format("| {:.5g} | {} | {} |\n", cost, alt.comparator, parts);
+    }
+  }
   return md;
 }
 

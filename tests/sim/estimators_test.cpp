@@ -28,7 +28,7 @@ std::vector<double> Times(double ts, int n) {
 
 }  // namespace
 
-TEST_CASE("M method: counts in [jW, (j+1)W), v = count/(W·cpm) — by hand") {
+TEST_CASE("M method: counts in half-open windows, v = count/(W·cpm) — by hand") {
   // 65.4 Hz, W = 10 ms: 0 or 1 rising edge per window, so estimates of 0 or 1/(0.01·cpm).
   const double cpm = 38 / (kPi * 0.185);  // 65.382 cycles per metre
   const auto edges = Train(65.382, -1, 2, 0.0012);

@@ -8,7 +8,7 @@
 
 namespace tachopll {
 
-TEST_CASE("Square: low on [0, P/2), high on [P/2, P), and r(0) before 0 (PRODUCT.md)") {
+TEST_CASE("Square: low for the first half period, high for the second, r(0) before 0 (PRODUCT.md)") {
   const Profile p = Profile::Square(MetresPerSecond(0.3), MetresPerSecond(1.2), Second(8), Second(20));
   CHECK(p.Speed(Second(-5)).value() == 0.3);
   CHECK(p.Speed(Second(0)).value() == 0.3);
