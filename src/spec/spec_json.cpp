@@ -507,6 +507,9 @@ Spec ParseSpec(std::string_view text, const std::string& source) {
   json doc;
   try {
     doc = json::parse(text.begin(), text.end());
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double ("1e99999") is reported by the parser as out of range.
+    throw InputError(source, {{"", std::string("malformed JSON: ") + e.what(), "", "numbers within ±1.8e308"}});
   } catch (const json::parse_error& e) {
     const auto [line, column] = LineAndColumn(text, e.byte == 0 ? 0 : e.byte - 1);
     std::string what = e.what();
@@ -515,6 +518,8 @@ Spec ParseSpec(std::string_view text, const std::string& source) {
     throw InputError(source, {{"", fmt::format("malformed JSON at line {}, column {}: {}", line,
                                                column, what),
                                "", ""}});
+  } catch (const json::exception& e) {
+    throw InputError(source, {{"", std::string("malformed JSON: ") + e.what(), "", "a JSON object"}});
   }
   return ParseDocument(doc, source);
 }
