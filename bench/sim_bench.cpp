@@ -108,10 +108,7 @@ int main(int argc, char** argv) {
   run.t_begin = 0;
   run.t_end = 5;
   run.initial_vco_in = c.circuit.vco.InputFor(c.options.initial_frequency_hz);
-  size_t first = 0;
-  while (!c.edges[first].rising) ++first;
-  run.initial_theta = -c.edges[first].t * c.options.initial_frequency_hz -
-                      std::clamp(run.initial_vco_in / 10.0, 0.02, 0.48);
+  run.initial_theta = LockedStartTheta(c.circuit, run.edges, run.t_begin, c.options.initial_frequency_hz);
   run.max_step = 1e-5;
   run.output_file = (dir / "out.txt").string();
   std::ofstream((dir / "bench.cir").string()) << SpiceNetlist(c.circuit, run);

@@ -401,13 +401,7 @@ SpiceRun NetlistRun(const Spec& spec, const CircuitDesign& d, std::uint64_t seed
   const PllCircuit circuit = BuildCircuit(spec, d);
   const double f0 = square.Speed(Second(0.0)).value() * e.CyclesPerMetre();
   run.initial_vco_in = circuit.vco.InputFor(f0);
-  size_t first = 0;
-  while (first < run.edges.size() && !run.edges[first].rising) ++first;
-  // The same locked start as PllSimulator::Run.
-  const double lag = circuit.comparator == PhaseComparatorKind::kXor
-                         ? std::clamp(run.initial_vco_in / (2 * d.vdd.value()), 0.02, 0.48)
-                         : 1e-3;
-  run.initial_theta = first < run.edges.size() ? -(run.edges[first].t + 1.0) * f0 - lag : 0.0;
+  run.initial_theta = LockedStartTheta(circuit, run.edges, run.t_begin, f0);
   run.max_step = std::min(1e-5, 0.01 / std::max(f0, 1.0));
   run.output_file = "netlist.out";
   return run;

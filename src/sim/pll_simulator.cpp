@@ -13,6 +13,19 @@ double Frac(double x) { return x - std::floor(x); }
 
 }  // namespace
 
+double LockedStartTheta(const PllCircuit& circuit, const std::vector<EncoderEdge>& edges,
+                        double t_begin, double initial_frequency_hz) {
+  const double f0 = std::max(initial_frequency_hz, 1e-9);
+  size_t first_rise = 0;
+  while (first_rise < edges.size() && (edges[first_rise].t < t_begin || !edges[first_rise].rising)) ++first_rise;
+  const double t_rise = first_rise < edges.size() ? edges[first_rise].t : t_begin;
+  const double v_lock = circuit.vco.InputFor(f0);
+  const double lag = circuit.comparator == PhaseComparatorKind::kXor
+                         ? std::clamp(v_lock / (2 * circuit.vdd.value()), 0.02, 0.48)
+                         : 1e-3;
+  return -(t_rise - t_begin) * f0 - lag;
+}
+
 PllSimulator::PllSimulator(const PllCircuit& circuit)
     : circuit_(circuit), filter_(circuit.filter, circuit.vdd, circuit.pc2_leakage) {}
 
@@ -21,7 +34,6 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
   PllRunResult result;
   const VcoCurve& vco = circuit_.vco;
   const bool xor_pc = circuit_.comparator == PhaseComparatorKind::kXor;
-  const double vdd = circuit_.vdd.value();
   const double t_begin = options.t_begin.value();
   const double t_end = options.t_end.value();
   const double fs = circuit_.adc.sample_rate.value();
@@ -36,16 +48,8 @@ PllRunResult PllSimulator::Run(const std::vector<EncoderEdge>& edges,
   LoopFilterModel::Vector x = filter_.SteadyState(v_lock);
   size_t next_edge = 0;
   while (next_edge < edges.size() && edges[next_edge].t < t_begin) ++next_edge;
-  bool sig = false;
-  double theta = 0.0;
-  {
-    size_t first_rise = next_edge;
-    while (first_rise < edges.size() && !edges[first_rise].rising) ++first_rise;
-    const double t_rise = first_rise < edges.size() ? edges[first_rise].t : t_begin;
-    sig = next_edge < edges.size() ? !edges[next_edge].rising : false;
-    const double lag = xor_pc ? std::clamp(v_lock / (2 * vdd), 0.02, 0.48) : 1e-3;
-    theta = -(t_rise - t_begin) * f0 - lag;
-  }
+  bool sig = next_edge < edges.size() ? !edges[next_edge].rising : false;
+  double theta = LockedStartTheta(circuit_, edges, t_begin, f0);
   bool vco_high = Frac(theta) < 0.5;
   int pfd = 0;  // PC2 state: +1 up, 0 floating, −1 down
 

@@ -45,6 +45,13 @@ struct PllRunResult {
   bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }
 };
 
+/// The VCO phase (cycles) at `t_begin` of the locked start PllSimulator::Run uses: the VCO lags
+/// the first SIG rising edge at or after t_begin by the phase its comparator needs at the locked
+/// VCO_IN (PC1: V/(2·VDD) cycles, kept within 0.02…0.48; PC2: 1e-3). Netlists use it too, so that
+/// ngspice starts from the same state.
+double LockedStartTheta(const PllCircuit& circuit, const std::vector<EncoderEdge>& edges,
+                        double t_begin, double initial_frequency_hz);
+
 /// Event-driven transient simulation of a 4046 PLL fed by encoder edges.
 ///
 /// Event semantics. The state is right-continuous: at an event instant the new value holds.

@@ -48,11 +48,7 @@ Pair Run(double motor_fn_hz, const std::string& name) {
   run.t_begin = t_begin;
   run.t_end = t_end;
   run.initial_vco_in = c.vco.InputFor(o.initial_frequency_hz);
-  size_t first_rise = 0;
-  while (!edges[first_rise].rising) ++first_rise;
-  // The same locked start as PllSimulator: the VCO lags SIG by V/(2·VDD) cycles.
-  run.initial_theta = -(edges[first_rise].t - t_begin) * o.initial_frequency_hz -
-                      std::clamp(run.initial_vco_in / 10.0, 0.02, 0.48);
+  run.initial_theta = LockedStartTheta(c, run.edges, run.t_begin, o.initial_frequency_hz);
   run.max_step = 1e-5;  // where ngspice's answer has converged (ngspice notes)
   run.output_file = (dir / "out.txt").string();
   std::ofstream((dir / "netlist.cir").string()) << SpiceNetlist(c, run);
