@@ -29,11 +29,11 @@ struct Timed {
   double seconds{0.0};
 };
 
-Timed Design(const Spec& spec, const std::string& name, int repeats) {
+Timed Design(const Spec& spec, const std::string& name, int repeats, DesignOptions options = {}) {
   Timed best;
   best.seconds = 1e9;
   for (int i = 0; i < repeats; ++i) {
-    DesignResult r = RunDesign(spec, name, ChipLibrary::Builtin(), DesignOptions{});
+    DesignResult r = RunDesign(spec, name, ChipLibrary::Builtin(), options);
     if (r.times.total < best.seconds) best = {std::move(r), r.times.total};
   }
   return best;
@@ -94,8 +94,30 @@ int main(int argc, char** argv) {
                t.result.feasible ? (t.result.meets_spec ? "meets" : "fails") : "no", t.seconds, ratio,
                Stages(t.result.times), f.exact_builds, f.reason.empty() ? "" : " (" + f.reason + ")");
   }
-  fmt::print("Slowest feasible design / Pioneer: {:.2f}x (target <= 2x: {}){}\n", worst_ratio,
+  fmt::print("Slowest feasible design / Pioneer: {:.2f}x (target <= 2x: {}){}\n\n", worst_ratio,
              worst_ratio <= 2.0 && all_run ? "met" : "MISSED",
              all_run ? "" : "; specs refused by the work budget count as missed");
+
+  // 3. The averaged search model against the exact search (the design's default): the optimiser
+  // and the E-series screen on the averaged model where it holds and pays, the finalists exact.
+  fmt::print("3. Search on the averaged model (sim/averaged_pll_simulator.hpp) vs the exact search, no validation\n");
+  fmt::print("{:<20} {:>9} {:>9} {:>10} {:>10} {:>8} {:>9} {:>10}  {}\n", "sample", "t exact", "t avg", "cost exact",
+             "cost avg", "cost +%", "avg runs", "exact runs", "parts");
+  for (const char* name : {"pioneer-2dx", "geared-motor-12ppr", "fast-amr-500line"}) {
+    const Spec spec = LoadSpecFile(dir + "/designs/" + name + ".json");
+    DesignOptions exact_options, averaged_options;
+    exact_options.validate = averaged_options.validate = false;
+    averaged_options.search_fidelity = RunFidelity::kAveraged;
+    const Timed e = Design(spec, name, 1, exact_options), a = Design(spec, name, 1, averaged_options);
+    int averaged_runs = 0, exact_runs = 0;
+    for (const Candidate& c : a.result.candidates) {
+      averaged_runs += c.fidelity.averaged_runs;
+      exact_runs += c.fidelity.exact_runs;
+    }
+    fmt::print("{:<20} {:>7.2f} s {:>7.2f} s {:>10.6f} {:>10.6f} {:>7.1f}% {:>9} {:>10}  {}\n", name, e.seconds,
+               a.seconds, e.result.chosen.cost, a.result.chosen.cost,
+               100 * (a.result.chosen.cost / e.result.chosen.cost - 1), averaged_runs, exact_runs,
+               a.result.chosen.snapped.SameParts(e.result.chosen.snapped, spec) ? "same" : "different");
+  }
   return 0;
 }

@@ -11,6 +11,21 @@
 
 namespace tachopll {
 
+/// The fidelities one topology's search ran at (design.json fidelity): the optimiser and the
+/// E-series screen on the averaged model where it held and paid, the finalists on the exact
+/// simulator, and how far the two disagreed on the finalists' costs.
+struct SearchFidelity {
+  bool averaged{false};      ///< the search used RunFidelity::kAveraged
+  int averaged_runs{0};      ///< profile runs on the averaged model
+  int exact_runs{0};         ///< profile runs on the exact simulator (finalists included)
+  int finalists{0};          ///< E-series sets re-scored exactly
+  double max_rel_difference{0.0};     ///< max |exact − screened|/exact cost over the finalists
+  double winner_rel_difference{0.0};  ///< the same for the set chosen
+  /// The finalists disagreed beyond kSearchFidelityBound: the whole neighbourhood was scored
+  /// exactly.
+  bool fallback{false};
+};
+
 /// One topology's best design and how it scored.
 struct Candidate {
   Topology topology{Topology::kPc1Rc};
@@ -21,6 +36,7 @@ struct Candidate {
   MinimizationSummary summary;
   LoopFigures loop;
   std::vector<Finding> violations;   ///< constraints the snapped design misses
+  SearchFidelity fidelity;
 };
 
 /// A runner-up E-series set (for a part out of stock) and its cost.

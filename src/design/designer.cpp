@@ -42,7 +42,8 @@ struct SearchOutcome {
 // uses what is left.
 SearchOutcome OptimiseTopologies(const DesignContext& c, const std::vector<Topology>& topologies,
                                  const DesignOptions& options) {
-  const SearchBudget budget{options.global_evaluations, options.local_evaluations, options.seed};
+  const SearchBudget budget{options.global_evaluations, options.local_evaluations, options.seed,
+                           options.search_fidelity};
   std::vector<Candidate> found(topologies.size());
   std::vector<std::vector<Alternative>> pools(topologies.size());
   const int outer = std::min<int>(options.threads, static_cast<int>(topologies.size()));

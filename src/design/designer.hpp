@@ -23,6 +23,9 @@ struct DesignOptions {
   int threads{2};
   int global_evaluations{100};   ///< per topology (GN_DIRECT_L: deterministic, draws no numbers)
   int local_evaluations{100};    ///< per topology (LN_BOBYQA)
+  /// The optimiser's and the E-series screen's model: averaged where it holds and pays (the
+  /// finalists re-scored exactly), or exact throughout (the reference for the benchmark).
+  RunFidelity search_fidelity{RunFidelity::kExact};
   double min_yield{0.95};        ///< a design meets the spec when nominal passes and yield ≥ this
   bool validate{true};           ///< false: stop after choosing the parts (no validation,
                                  ///< tolerance analysis or netlist)

@@ -23,6 +23,12 @@ std::vector<ProfileScore> Evaluator::Score(const PllCircuit& circuit) const {
   return out;
 }
 
+std::vector<ProfileScore> Evaluator::Score(const PllCircuit& circuit, RunFidelity fidelity) const {
+  std::vector<ProfileScore> out;
+  for (size_t i = 0; i < experiment_.size(); ++i) out.push_back(ScoreProfile(circuit, i, fidelity));
+  return out;
+}
+
 std::vector<ProfileScore> Evaluator::Score(const PllCircuit& circuit, std::uint64_t disc_seed) const {
   std::vector<ProfileScore> out;
   for (size_t i = 0; i < experiment_.size(); ++i) out.push_back(experiment_.RunAndScore(circuit, i, disc_seed));

@@ -23,6 +23,11 @@ class Evaluator {
   ProfileScore ScoreProfile(const PllCircuit& circuit, size_t index) const {
     return experiment_.RunAndScore(circuit, index);
   }
+  /// The same at `fidelity` (averaged where the model holds, exact elsewhere).
+  std::vector<ProfileScore> Score(const PllCircuit& circuit, RunFidelity fidelity) const;
+  ProfileScore ScoreProfile(const PllCircuit& circuit, size_t index, RunFidelity fidelity) const {
+    return experiment_.RunAndScore(circuit, index, fidelity);
+  }
 
   /// One number to minimise over a set of scores: their mean of (RMSE (m/s) plus max_speed per
   /// cycle slip (at most 20) and per run out of lock, plus max_speed times the relative shortfall

@@ -5,10 +5,10 @@
 
 namespace tachopll {
 
-double DesignCost(const DesignContext& c, const CircuitDesign& d,
-                  std::vector<ProfileScore>* scores_out) {
+double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out,
+                  RunFidelity fidelity, CostRuns* runs) {
   const PllCircuit circuit = BuildCircuit(c.spec, d);
-  const std::vector<ProfileScore> scores = c.evaluator.Score(circuit);
+  const std::vector<ProfileScore> scores = c.evaluator.Score(circuit, fidelity);
   std::vector<ProfileScore> scored = scores;
   const auto hold = c.evaluator.experiment().Find(ProfileId::kHoldMinSpeed);
   if (d.comparator == PhaseComparator::kPc2 && hold) {
@@ -18,7 +18,7 @@ double DesignCost(const DesignContext& c, const CircuitDesign& d,
     for (double sign : {-1.0, 1.0}) {
       PllCircuit corner = circuit;
       corner.pc2_leakage = Ampere(sign * leak);
-      scored.push_back(c.evaluator.ScoreProfile(corner, *hold));
+      scored.push_back(c.evaluator.ScoreProfile(corner, *hold, fidelity));
     }
   }
   const auto kick = c.evaluator.experiment().Find(ProfileId::kPhaseKickMinSpeed);
@@ -31,8 +31,11 @@ double DesignCost(const DesignContext& c, const CircuitDesign& d,
       corner.chip_instance.threshold_shift_v += shift;
       // A board with this chip is calibrated on its own curve.
       corner.calibration = CalibrateAt(c.spec, corner, CalibrationSpeeds(c.spec, CalibrationPointCount(d.calibration)));
-      scored.push_back(c.evaluator.ScoreProfile(BuildCircuit(c.spec, corner), *kick));
+      scored.push_back(c.evaluator.ScoreProfile(BuildCircuit(c.spec, corner), *kick, fidelity));
     }
+  }
+  if (runs) {
+    for (const ProfileScore& s : scored) ++(s.averaged ? runs->averaged : runs->exact);
   }
   double cost = c.evaluator.Cost(scored);
   for (const Violation& v : ConstraintViolations(c, d)) cost += c.spec.motion.max_speed.value() * v.excess;

@@ -3,9 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/averaged_pll_simulator.hpp"
 #include "sim/run_size.hpp"
 
 namespace tachopll {
+namespace {
+
+// An averaged sample's cost in averaged steps (its ripple series), for the choice of model.
+constexpr double kAveragedSampleCost = 5.0;
+
+}  // namespace
 
 double WarmupPolicy::Seconds(double initial_frequency_hz) const {
   return std::clamp(periods / std::max(initial_frequency_hz, 1e-3), min_s, max_s);
@@ -67,6 +74,9 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
   }
   const auto [lo, hi] = std::minmax_element(q.truth.begin(), q.truth.end());
   q.steady = *hi - *lo < 1e-6 * spec.motion.max_speed.value();
+  const double v0 = p.Speed(Second(0.0)).value();
+  q.sig_min_hz = std::max(0.0, std::min(*lo, v0)) * encoder.SigCyclesPerMetre();
+  q.sig_max_hz = std::max(*hi, v0) * encoder.SigCyclesPerMetre();
   if (q.kick_s >= 0) {
     // ≥ 8 samples per encoder period, at most ~400 k samples in the run.
     const double fs = spec.adc.sample_rate.value();
@@ -88,6 +98,8 @@ Experiment::Experiment(const Spec& spec, const std::vector<Profile>& profiles, s
                        WarmupPolicy warmup)
     : spec_(spec), seed_(seed) {
   const EncoderModel encoder = EncoderModel::FromSpec(spec, seed);
+  // SIG's duty: channel A's for 1×; a doubler's SIG feeds PC2 only, which ignores it.
+  sig_duty_ = encoder.multiplier == 1 ? encoder.duty_cycle : 0.5;
   for (const Profile& p : profiles) prepared_.push_back(Prepare(spec, p, encoder, warmup));
 }
 
@@ -151,6 +163,45 @@ Experiment::Run Experiment::RunProfile(const PllCircuit& circuit, size_t i, std:
     out.kicked_dense = raw;
   }
   return out;
+}
+
+std::optional<Experiment::Run> Experiment::RunProfileAveraged(const PllCircuit& circuit, size_t i) const {
+  const PreparedProfile& q = prepared_.at(i);
+  const AveragedValidity v = AveragedPllSimulator(circuit, sig_duty_).Validity(q.sig_min_hz, q.sig_max_hz);
+  if (!v.valid) return std::nullopt;
+  PllCircuit dense = circuit;
+  dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
+  const AveragedPllSimulator sim(dense, sig_duty_);
+  const PllRunResult raw = sim.Run(q.edges, RunOptions(circuit, i), v.step_s);
+  if (raw.status != SimulationStatus::kReachedEnd) return std::nullopt;
+  Run out{Decimated(raw, q.dense), {}, {}, {}};
+  out.score = Score(out.pll, i);
+  out.score.averaged = true;
+  if (q.kick_s >= 0) {
+    out.plain_dense = sim.Run(q.unkicked_edges, RunOptions(circuit, i), v.step_s);
+    if (out.plain_dense.status != SimulationStatus::kReachedEnd) return std::nullopt;
+    out.score.ringing = KickRinging(raw, out.plain_dense, i);
+    out.kicked_dense = raw;
+  }
+  return out;
+}
+
+bool Experiment::AveragedPays(const PllCircuit& circuit, size_t i) const {
+  const PreparedProfile& q = prepared_.at(i);
+  const AveragedValidity v = AveragedPllSimulator(circuit, sig_duty_).Validity(q.sig_min_hz, q.sig_max_hz);
+  if (!v.valid) return false;
+  // A step costs about what two exact events do (an encoder edge and a VCO edge, one SIG edge's
+  // worth), a sample with its ripple series about kAveragedSampleCost steps (bench/fidelity_bench).
+  const double steps = (q.t_end - q.t_begin) / v.step_s;
+  const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
+  return steps + kAveragedSampleCost * samples < static_cast<double>(q.edges.size());
+}
+
+ProfileScore Experiment::RunAndScore(const PllCircuit& circuit, size_t i, RunFidelity fidelity) const {
+  if (fidelity == RunFidelity::kAveraged && AveragedPays(circuit, i)) {
+    if (std::optional<Run> run = RunProfileAveraged(circuit, i)) return run->score;
+  }
+  return RunAndScore(circuit, i);
 }
 
 Ringing Experiment::KickRinging(const PllRunResult& kicked, const PllRunResult& unkicked, size_t i) const {

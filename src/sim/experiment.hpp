@@ -60,7 +60,14 @@ struct PreparedProfile {
   double unlocked_vco_in{std::numeric_limits<double>::quiet_NaN()};
   /// Metrics and slips count from here (after an unlocked start's acquisition).
   double score_from_s{0.0};
+  /// SIG's frequency range over the warm-up and the profile (the true speed at the ADC instants
+  /// and r(0), times SIG cycles per metre): where the averaged model holds (AveragedPllSimulator).
+  double sig_min_hz{0.0}, sig_max_hz{0.0};
 };
+
+/// Which model runs a profile: the exact event-driven simulator, or the averaged model wherever
+/// it holds for the circuit (AveragedPllSimulator::Validity) and the exact one elsewhere.
+enum class RunFidelity { kExact, kAveraged };
 
 /// One profile scored for one circuit.
 struct ProfileScore {
@@ -75,6 +82,7 @@ struct ProfileScore {
   double max_phase_error_cycles{0.0};  ///< how near the run came to a slip (1: slipped)
   double temperature_c{std::numeric_limits<double>::quiet_NaN()};  ///< a temperature corner's (NaN: calibration)
   Ringing ringing;           ///< phase-kick-min-speed only
+  bool averaged{false};      ///< run on the averaged model (RunFidelity::kAveraged where it held)
 };
 
 /// The one definition of a validation experiment: which profiles, their warm-up, the encoder
@@ -111,6 +119,17 @@ class Experiment {
   /// (the disc's own pattern is not the response), both sampled densely (PreparedProfile::dense).
   Run RunProfile(const PllCircuit& circuit, size_t i) const { return RunProfile(circuit, i, seed_); }
   Run RunProfile(const PllCircuit& circuit, size_t i, std::uint64_t disc_seed) const;
+  /// Profile i on the averaged model (AveragedPllSimulator, the nominal disc), scored as
+  /// RunProfile scores (a kick's ringing against the averaged unkicked run); nullopt where the
+  /// model does not hold for this circuit on this profile, or its run failed.
+  std::optional<Run> RunProfileAveraged(const PllCircuit& circuit, size_t i) const;
+  /// Whether the averaged model holds for this circuit on profile i and costs less than the exact
+  /// run (its steps and samples against the profile's edges).
+  bool AveragedPays(const PllCircuit& circuit, size_t i) const;
+  /// Profile i at `fidelity`: averaged where it holds and pays, else exact.
+  ProfileScore RunAndScore(const PllCircuit& circuit, size_t i, RunFidelity fidelity) const;
+  /// SIG's duty (the encoder's for 1×; the averaged model's PC1 uses it).
+  double sig_duty() const { return sig_duty_; }
   /// RunProfile's score alone.
   ProfileScore RunAndScore(const PllCircuit& circuit, size_t i) const { return RunProfile(circuit, i).score; }
   ProfileScore RunAndScore(const PllCircuit& circuit, size_t i, std::uint64_t disc_seed) const {
@@ -128,6 +147,7 @@ class Experiment {
 
   Spec spec_;
   std::uint64_t seed_;
+  double sig_duty_{0.5};
   std::vector<PreparedProfile> prepared_;
 };
 

@@ -1,0 +1,70 @@
+// Fidelity benchmark: the averaged model (sim/averaged_pll_simulator.hpp) against the exact
+// event-driven simulator on every design profile of each sample's checked-in design
+// (reports/NAME/design.json): each profile's RMSE on both, their relative difference, and the
+// wall time of each run and its ratio. Profiles where the averaged model does not hold for the
+// design (SIG's lowest frequency < 10 f_u) are listed as exact-only. Run by scripts/bench.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "design/design_file.hpp"
+#include "design/designer.hpp"
+#include "sim/averaged_pll_simulator.hpp"
+#include "sim/experiment.hpp"
+#include "window/frequency_window.hpp"
+
+using namespace tachopll;
+
+namespace {
+
+template <typename F>
+double Seconds(F&& f, int repeats) {
+  double best = 1e9;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string dir = argc > 1 ? argv[1] : ".";
+  fmt::print("tachopll fidelity benchmark: averaged model vs exact simulator, each sample's design\n\n");
+  fmt::print("{:<20} {:<22} {:>9} {:>8} {:>10} {:>10} {:>7} {:>9} {:>9} {:>7}\n", "sample", "profile", "f_sig_min",
+             "f_u", "rmse exact", "averaged", "rel", "t exact", "t avg", "speedup");
+  double worst = 0.0;
+  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line",
+                           "quadrature-2wd"}) {
+    const LoadedDesign loaded = LoadDesignFile(dir + "/reports/" + name + "/design.json", ChipLibrary::Builtin());
+    const FrequencyWindow w = ComputeFrequencyWindow(loaded.spec);
+    const Experiment ex(loaded.spec, DesignProfiles(loaded.spec, w), 1);
+    const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+    for (size_t i = 0; i < ex.size(); ++i) {
+      const PreparedProfile& q = ex.at(i);
+      const AveragedValidity v = AveragedPllSimulator(circuit, ex.sig_duty()).Validity(q.sig_min_hz, q.sig_max_hz);
+      ProfileScore exact, averaged;
+      const double te = Seconds([&] { exact = ex.RunAndScore(circuit, i); }, 3);
+      if (!v.valid) {
+        fmt::print("{:<20} {:<22} {:>6.0f} Hz {:>5.1f} Hz {:>10.5f} {:>10} \n", name, q.profile.name(), q.sig_min_hz,
+                   v.loop_rate_hz, exact.metrics.rmse_m_s, "exact-only");
+        continue;
+      }
+      std::optional<Experiment::Run> run;
+      const double ta = Seconds([&] { run = ex.RunProfileAveraged(circuit, i); }, 3);
+      averaged = run->score;
+      const double rel = std::abs(averaged.metrics.rmse_m_s - exact.metrics.rmse_m_s) / exact.metrics.rmse_m_s;
+      worst = std::max(worst, rel);
+      fmt::print("{:<20} {:<22} {:>6.0f} Hz {:>5.1f} Hz {:>10.5f} {:>10.5f} {:>6.1f}% {:>7.2f}ms {:>7.2f}ms {:>6.1f}x{}\n",
+                 name, q.profile.name(), q.sig_min_hz, v.loop_rate_hz, exact.metrics.rmse_m_s,
+                 averaged.metrics.rmse_m_s, 100 * rel, 1e3 * te, 1e3 * ta, te / ta,
+                 q.kick_s >= 0 ? fmt::format("  damping {:.3f}/{:.3f}", exact.ringing.damping, averaged.ringing.damping)
+                               : "");
+    }
+  }
+  fmt::print("\nworst relative RMSE difference where the averaged model holds: {:.1f} %\n", 100 * worst);
+  return 0;
+}
