@@ -72,6 +72,8 @@ add_library(tachopll_core STATIC
   src/sim/pll_circuit.cpp
   src/sim/loop_filter.cpp
   src/sim/pll_simulator.cpp
+  src/sim/averaged_pll_simulator.cpp
+  src/sim/standstill_detector.cpp
   src/sim/run_size.cpp
   src/sim/experiment.cpp
   src/sim/estimators/estimators.cpp
@@ -163,6 +165,9 @@ target_link_libraries(sim_bench PRIVATE tachopll_core)
 
 add_executable(design_bench bench/design_bench.cpp)
 target_link_libraries(design_bench PRIVATE tachopll_core)
+
+add_executable(fidelity_bench bench/fidelity_bench.cpp)
+target_link_libraries(fidelity_bench PRIVATE tachopll_core)
 
 if(TACHOPLL_FUZZ)
   foreach(target spec_fuzzer profile_csv_fuzzer design_file_fuzzer json_text_fuzzer)
