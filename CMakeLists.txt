@@ -95,6 +95,7 @@ add_library(tachopll_core STATIC
   src/design/sig_front_end.cpp
   src/design/opamp_choice.cpp
   src/design/sensor_interface.cpp
+  src/design/standstill.cpp
   src/design/board.cpp
   src/design/bring_up.cpp
   src/design/feasibility_map.cpp

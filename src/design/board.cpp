@@ -528,9 +528,86 @@ Board BuildBoard(const DesignResult& r) {
     b.accessories.push_back(shunt);
   }
 
+  // The standstill detector (design/standstill.hpp): U6 half A times out T_a after the last SIG
+  // rising edge, U7 half 1 checks the last interval was shorter (D = Q_a, clocked by SIG), U6
+  // half B holds off T_b once it is; D2-D4 with R32 AND Q_a, Q_ff and /Q_b into MOVING at the
+  // host's logic supply (VADC): an output low pulls MOVING to a diode drop (<= 0.7 V at 50 uA),
+  // all high leave it at VADC through R32 (the diodes reverse-biased while VDD >= VADC).
+  const StandstillDesign& ss = r.standstill;
+  if (ss.present) {
+    const IcPart* mono = cat.Find("CD4538B");
+    const IcPart* ff = cat.Find("CD4013B");
+    BoardPart u6;
+    u6.ref = "U6";
+    OrderIc(u6, *mono, smd);
+    u6.rationale = fmt::format("standstill detector: half A times out {} after the last SIG rising edge (R30, C30), "
+                               "half B holds MOVING low {} after the speed is back (R31, C31)",
+                               FormatSi(ss.timeout.nominal_s, "s"), FormatSi(ss.holdoff.nominal_s, "s"));
+    u6.pins = IcPins(*mono, {{"CX1", "GND"}, {"RXCX1", "SS_TA"}, {"R1", "VDD"}, {"TRP1", "SIG"}, {"TRN1", "VDD"},
+                             {"Q1", "SS_QA"}, {"VSS", "GND"}, {"QN2", "SS_QBN"}, {"TRN2", "VDD"}, {"TRP2", "SS_FF"},
+                             {"R2", "VDD"}, {"RXCX2", "SS_TB"}, {"CX2", "GND"}, {"VDD", "VDD"}});
+    b.parts.push_back(u6);
+    BoardPart u7;
+    u7.ref = "U7";
+    OrderIc(u7, *ff, smd);
+    u7.rationale = "standstill rate check: flip-flop 1 samples U6's Q_a at each SIG rising edge (high: the last "
+                   "interval was shorter than T_a); flip-flop 2 unused, its inputs tied to VSS";
+    u7.pins = IcPins(*ff, {{"Q1", "SS_FF"}, {"CLK1", "SIG"}, {"R1", "GND"}, {"D1", "SS_QA"}, {"S1", "GND"},
+                           {"VSS", "GND"}, {"S2", "GND"}, {"D2", "GND"}, {"R2", "GND"}, {"CLK2", "GND"}, {"VDD", "VDD"}});
+    b.parts.push_back(u7);
+    const auto timing = [&](const std::string& rref, const std::string& cref, const MonostableParts& m,
+                            const std::string& node, const std::string& what) {
+      BoardPart rx = TwoPin(rref, FormatPartValue(m.r.value(), true, 3), "VDD", node);
+      OrderResistor(rx, m.r.value(), s.parts.resistor_tolerance, smd);
+      rx.series = s.parts.resistor_series;
+      rx.rationale = fmt::format("{}: R_X, with {} PW = R·C = {} ({} ... {} over tolerance)", what, cref,
+                                 FormatSi(m.nominal_s, "s"), FormatSi(m.min_s, "s"), FormatSi(m.max_s, "s"));
+      b.parts.push_back(rx);
+      BoardPart cx = TwoPin(cref, FormatPartValue(m.c.value(), false, 3), node, "GND");
+      OrderCapacitor(cx, m.c.value(), lib.DielectricFor("timing", m.c.value(), smd, vmax), s.parts.capacitor_tolerance, smd,
+                     "sets a monostable's period: a stable dielectric");
+      cx.series = s.parts.capacitor_series;
+      cx.rationale = fmt::format("{}: C_X (between U6's Cx and RxCx pins, Cx at VSS)", what);
+      b.parts.push_back(cx);
+    };
+    timing("R30", "C30", ss.timeout, "SS_TA", "standstill timeout T_a");
+    timing("R31", "C31", ss.holdoff, "SS_TB", "restart hold-off T_b");
+    int k = 2;
+    for (const std::string& from : {std::string("SS_QA"), std::string("SS_FF"), std::string("SS_QBN")}) {
+      BoardPart dd;
+      dd.ref = fmt::format("D{}", k++);
+      dd.value = "1N4148";
+      dd.symbol = "Device:D";
+      dd.voltage = "75V";
+      dd.pins = {{"1", "K", from}, {"2", "A", "MOVING"}};
+      if (smd) {
+        dd.footprint = "Diode_SMD:D_SOD-123";
+        dd.manufacturer = "Diodes Incorporated";
+        dd.mpn = "1N4148W-7-F";
+        dd.datasheet = "https://www.diodes.com/assets/Datasheets/ds30086.pdf";
+        dd.description = "switching diode, 75 V, SOD-123";
+      } else {
+        dd.footprint = "Diode_THT:D_DO-35_SOD27_P7.62mm_Horizontal";
+        dd.manufacturer = "onsemi";
+        dd.mpn = "1N4148TR";
+        dd.datasheet = "https://www.onsemi.com/pdf/datasheet/1n914-d.pdf";
+        dd.description = "switching diode, 75 V, DO-35";
+      }
+      dd.rationale = fmt::format("MOVING's diode AND: {} low pulls MOVING low", from);
+      b.parts.push_back(dd);
+    }
+    BoardPart pull = TwoPin("R32", "100k", "VADC", "MOVING");
+    OrderResistor(pull, 100e3, s.parts.resistor_tolerance, smd);
+    pull.rationale = fmt::format("MOVING's pull-up to the host's logic supply VADC (J3): {:.0f} uA at {:g} V when low; "
+                                 "high at VADC while VDD >= VADC (else at VDD + a diode drop)",
+                                 s.adc.vref.value() / 100e3 * 1e6, s.adc.vref.value());
+    b.parts.push_back(pull);
+  }
+
   // Decoupling: one 100 nF per IC, a bulk capacitor at the supply connector.
   for (const auto& [ref, ic] : std::vector<std::pair<std::string, std::string>>{{"C11", "U1"}, {"C12", "U2"}, {"C13", "U3"},
-                                                                                 {"C14", "U4"}, {"C15", "U5"}}) {
+                                                                                 {"C14", "U4"}, {"C15", "U5"},
+                                                                                 {"C18", "U6"}, {"C19", "U7"}}) {
     if (b.Find(ic) == nullptr) continue;
     BoardPart c = TwoPin(ref, "100n", ic == "U3" ? "VADC" : "VDD", "GND");
     OrderDecoupling(c, smd);
@@ -651,7 +728,12 @@ Board BuildBoard(const DesignResult& r) {
       b.parts.push_back(z);
     }
   }
-  if (post) {
+  if (ss.present) {
+    Connector(b, "J3", {"ADC", "GND", "VADC", "MOVING"}, true,
+              fmt::format("to the host: the reading for its ADC, ground, the ADC's own supply ({:g} V){} and MOVING "
+                          "(a logic input: low, read the speed as zero)",
+                          s.adc.vref.value(), post ? " for U3 and R32" : " for R32"));
+  } else if (post) {
     Connector(b, "J3", {"ADC", "GND", "VADC"}, true,
               fmt::format("to the host's ADC: the reading, ground, and the ADC's own supply ({:g} V) for U3",
                           s.adc.vref.value()));
@@ -659,14 +741,17 @@ Board BuildBoard(const DesignResult& r) {
     Connector(b, "J3", {"ADC", "GND"}, true, "to the host's ADC: the reading and ground");
   }
   const std::vector<std::pair<std::string, std::string>> tps{
-      {"TP1", "VCO_OUT"}, {"TP2", "VCO_IN"}, {"TP3", "PC_OUT"}, {"TP4", "SIG"}, {"TP5", "LOCK"}, {"TP6", "GND"}};
+      {"TP1", "VCO_OUT"}, {"TP2", "VCO_IN"}, {"TP3", "PC_OUT"}, {"TP4", "SIG"}, {"TP5", "LOCK"}, {"TP6", "GND"},
+      {"TP7", "MOVING"}};
   const std::map<std::string, std::string> why{{"VCO_OUT", "pin 4: the VCO frequency (frequency counter)"},
                                                {"VCO_IN", "pin 9: VCO_IN (DMM)"},
                                                {"PC_OUT", "pin 13: the comparator's pulses (scope)"},
                                                {"SIG", "pin 14: SIG_IN (signal generator in, scope)"},
                                                {"LOCK", "pin 1: phase pulses, high in lock (scope)"},
-                                               {"GND", "ground for the probes"}};
+                                               {"GND", "ground for the probes"},
+                                               {"MOVING", "MOVING: high while the wheel turns (scope, with SIG)"}};
   for (const auto& [ref, net] : tps) {
+    if (net == "MOVING" && !ss.present) continue;
     BoardPart tp;
     tp.ref = ref;
     tp.value = "TestPoint";

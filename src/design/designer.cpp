@@ -109,6 +109,11 @@ void Finish(const DesignContext& c, const DesignOptions& options, DesignResult& 
   r.calibration = CheckCalibration(c.spec, r.chosen.snapped, CalibrationPointCount(r.chosen.snapped.calibration));
   r.netlist = NetlistStimulus(c.spec, r.chosen.snapped, options.seed);
   r.bring_up = ComputeBringUpBands(c.spec, r.chosen.snapped, c.w, options.monte_carlo_builds, options.seed);
+  r.standstill = DesignStandstill(c.spec, r.chosen.snapped, c.w, options.seed);
+  if (!r.standstill.meets) {
+    r.findings.push_back(MakeFinding(Severity::kWarning, "standstill", "", NAN, NAN, "", r.standstill.message));
+  }
+  r.times.validate += Lap(t0);
 }
 
 }  // namespace

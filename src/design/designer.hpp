@@ -10,6 +10,7 @@
 #include "design/monte_carlo.hpp"
 #include "design/netlist_stimulus.hpp"
 #include "design/spec_check.hpp"
+#include "design/standstill.hpp"
 #include "design/validation.hpp"
 #include "spec/finding.hpp"
 #include "spec/spec_json.hpp"
@@ -68,6 +69,7 @@ struct DesignResult {
   std::vector<Component> components;     ///< chosen parts with their ideal values
   SpiceRun netlist;                      ///< the stimulus of netlist.cir
   BringUpBands bring_up;                 ///< what the bench reads at bring-up, with its Monte Carlo range
+  StandstillDesign standstill;           ///< the standstill detector and its stop run
   StageTimes times;                      ///< wall time per stage
   /// The front ends compared (one row, the spec's, unless pll.front_end is "auto"); the check's
   /// spec carries the chosen one.

@@ -202,6 +202,33 @@ json FidelityJson(const DesignResult& r) {
           {"exact_runs", search + f.model_runs + f.exact_builds}};
 }
 
+// The standstill detector: its timing parts and its stop run (design/standstill.hpp).
+json StandstillJson(const StandstillDesign& s) {
+  const auto mono = [](const MonostableParts& m) {
+    return json{{"r_ohm", m.r.value()}, {"c_f", m.c.value()}, {"nominal_s", m.nominal_s},
+                {"min_s", m.min_s}, {"max_s", m.max_s}};
+  };
+  const auto finite = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
+  return {{"present", s.present},
+          {"meets", s.meets},
+          {"message", s.message},
+          {"longest_interval_s", s.longest_interval_s},
+          {"timeout", mono(s.timeout)},
+          {"holdoff", mono(s.holdoff)},
+          {"tolerance", s.tolerance},
+          {"settle_s", s.settle_s},
+          {"stop_at_s", s.stop_at_s},
+          {"restart_at_s", s.restart_at_s},
+          {"time_to_zero_s", finite(s.time_to_zero_s)},
+          {"time_to_zero_limit_s", s.time_to_zero_limit_s},
+          {"reacquire_s", finite(s.reacquire_s)},
+          {"reacquire_limit_s", kReacquireLimitS},
+          {"peak_excess_m_s", s.peak_excess_m_s},
+          {"peak_excess_limit_m_s", kPeakExcessLimitMps},
+          {"without_holdoff_peak_excess_m_s", s.ungated_peak_excess_m_s},
+          {"bare_timeout_peak_excess_m_s", s.bare_peak_excess_m_s}};
+}
+
 json CandidatesJson(const std::vector<Candidate>& candidates) {
   json out = json::array();
   for (const Candidate& c : candidates) {
@@ -264,6 +291,7 @@ json DesignJson(const DesignResult& r, const json& spec_json) {
                      {"vco_in_v", {fig(b.vco_in_min), fig(b.vco_in_max)}},
                      {"adc_v", {fig(b.adc_min), fig(b.adc_max)}}};
   }
+  j["standstill"] = StandstillJson(r.standstill);
   j["candidates"] = CandidatesJson(r.candidates);
   j["alternatives"] = AlternativesJson(spec, r.alternatives);
   j["hand_design"] = {{"topology", ToString(r.hand.topology)}, {"cost", r.hand.cost}};

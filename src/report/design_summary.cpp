@@ -33,6 +33,7 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
                          ? fmt::format("linearised model, {} builds re-run exactly, margin bound {:.3f}",
                                        r.tolerance.fidelity.exact_builds, r.tolerance.fidelity.bound)
                          : "every build exact");
+  if (r.standstill.present && r.standstill.meets) out += "  standstill (MOVING on J3): " + r.standstill.message + "\n";
   for (const Finding& f : r.findings) out += "  " + ReasonText(f) + "\n";
   out += fmt::format("wrote {}/design.json, report.md, report.html, bom.csv, netlist.cir and the plots\n", out_dir);
   return out;

@@ -82,6 +82,17 @@ std::string BringUpChecks(const DesignResult& r) {
       "(a 1 % reference error is 1 % of the reading, {:.4f} m/s at {} m/s), or calibrate against it. Close JP1 "
       "afterwards.\n\n",
       0.01 * s.motion.max_speed.value(), s.motion.max_speed.value());
+  if (r.standstill.present) {
+    const StandstillDesign& ss = r.standstill;
+    md += fmt::format(
+        "Standstill detector (TP7, MOVING; scope with TP4): with the generator at {} MOVING is high. Stop the "
+        "generator: MOVING falls {} ({} … {}) after its last rising edge. Start it again: MOVING stays low for the "
+        "first interval and then for T_b = {} ({} … {}). A MOVING that never rises points at U7 or D3; one that rises "
+        "at the first edge, at U7's D input (pin 5), which must be on U6's Q_a (pin 6).\n\n",
+        FormatSi(b.f_min_hz, "Hz"), FormatSi(ss.timeout.nominal_s, "s"), FormatSi(ss.timeout.min_s, "s"),
+        FormatSi(ss.timeout.max_s, "s"), FormatSi(ss.holdoff.nominal_s, "s"), FormatSi(ss.holdoff.min_s, "s"),
+        FormatSi(ss.holdoff.max_s, "s"));
+  }
   return md;
 }
 
@@ -181,6 +192,47 @@ std::string TemperatureSection(const DesignResult& r) {
   }
   return md + fmt::format("\nrequirements.max_error_m_s is {:g} m/s at every temperature.\n\n",
                           s.requirements.max_error.value());
+}
+
+std::string StandstillSection(const DesignResult& r) {
+  const StandstillDesign& d = r.standstill;
+  if (!d.present && d.message.empty()) return "";
+  std::string md =
+      "## Standstill and restart\n\nBelow the lowest speed the PLL cannot track (PC2 drives VCO_IN to 0 V when SIG stops, and "
+      "the first edges after a stop come too far apart for the loop), so the board tells the host when the reading "
+      "means nothing: **MOVING** (J3) is high while the wheel turns fast enough, and the host reads zero speed while it "
+      "is low. U6 (CD4538B) half A is retriggered by every SIG rising edge and stays high for T_a = R30·C30 after the "
+      "last one; U7 (CD4013B) samples it at each SIG rising edge, so it is high only when the last interval was shorter "
+      "than T_a (the speed is back above the threshold, not just one edge after a stop); U6 half B holds MOVING low for "
+      "T_b = R31·C31 after that, while the loop settles. D2–D4 and R32 AND the three into MOVING at the host's logic "
+      "supply (VADC). PW = R_X·C_X (Fairchild DS006000); tachopll budgets the chip's ±5 % on top of R and C.\n\n";
+  if (!d.present) return md + d.message + "\n\n";
+  md += fmt::format(
+      "| monostable | R | C | nominal | over tolerance ({:.0f} %) | set from |\n|---|---|---|---|---|---|\n"
+      "| timeout T_a (R30, C30) | {} | {} | {} | {} … {} | {:.2f} × the longest SIG interval at the lowest speed, {} "
+      "(hold-min-speed, this disc) |\n"
+      "| hold-off T_b (R31, C31) | {} | {} | {} | {} … {} | {:.2f} × the reading's settling once the rate check passes, {} "
+      "(at least two intervals) |\n\n",
+      100 * d.tolerance, FormatPartValue(d.timeout.r.value(), true), FormatPartValue(d.timeout.c.value(), false),
+      FormatSi(d.timeout.nominal_s, "s"), FormatSi(d.timeout.min_s, "s"), FormatSi(d.timeout.max_s, "s"), kTimeoutMargin,
+      FormatSi(d.longest_interval_s, "s"), FormatPartValue(d.holdoff.r.value(), true),
+      FormatPartValue(d.holdoff.c.value(), false), FormatSi(d.holdoff.nominal_s, "s"), FormatSi(d.holdoff.min_s, "s"),
+      FormatSi(d.holdoff.max_s, "s"), kHoldoffMargin, FormatSi(d.settle_s, "s"));
+  md += fmt::format(
+      "The `stop` run (the wheel decelerates to rest at {:.3g} s, restarts at {:.3g} s), each figure at its worst "
+      "tolerance corner:\n\n| check | result | limit |\n|---|---|---|\n"
+      "| MOVING low after the wheel stops (longest T_a) | {} | ≤ {} after (2/f_emin) |\n"
+      "| MOVING back after the restart (shortest T_a, longest T_b) | {} | ≤ {:g} s |\n"
+      "| reading above the true speed while MOVING | {:.3g} m/s | ≤ {:g} m/s |\n"
+      "| the same without the hold-off | {:.3g} m/s | |\n| the same with a bare edge timeout (no U7) | {:.3g} m/s | |\n\n"
+      "{}.\n\n",
+      d.stop_at_s, d.restart_at_s,
+      d.time_to_zero_s < 0 ? fmt::format("{} before", FormatSi(-d.time_to_zero_s, "s"))
+                           : fmt::format("{} after", FormatSi(d.time_to_zero_s, "s")),
+      FormatSi(d.time_to_zero_limit_s, "s"), std::isfinite(d.reacquire_s) ? FormatSi(d.reacquire_s, "s") : "never",
+      kReacquireLimitS, d.peak_excess_m_s, kPeakExcessLimitMps, d.ungated_peak_excess_m_s, d.bare_peak_excess_m_s,
+      d.meets ? "All three limits are met" : "**Not met**: " + d.message);
+  return md;
 }
 
 std::string LowSpeedSection(const DesignResult& r) {

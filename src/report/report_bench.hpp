@@ -14,6 +14,8 @@ std::string TemperatureSection(const DesignResult& r);
 /// the loop where it is weakest: the step and the phase kick at the lowest speed against the
 /// mid-range step;
 std::string LowSpeedSection(const DesignResult& r);
+/// the standstill detector (MOVING to the host) and its stop run;
+std::string StandstillSection(const DesignResult& r);
 /// the design on discs of growing hole-position error.
 std::string DiscSection(const DesignResult& r);
 

@@ -53,6 +53,10 @@ std::string BoardSection(const DesignResult& r) {
                       "(the BOM's rationale column gives the currents and the edge time).",
                       led->ref, led->value, "R21", b.Find("R21")->value);
   }
+  if (b.Find("U6") != nullptr) {
+    md += " U6 (CD4538B), U7 (CD4013B), D2–D4 and R32 make MOVING for the host (section Standstill and restart); J3 "
+          "carries it with the reading, ground and the host's logic supply VADC.";
+  }
   md += " The same board is in design.kicad_sch (KiCad 6 schematic: stock symbols, a net label on every pin) and "
         "design.net (KiCad netlist). The drawing keeps its size (scroll sideways).\n\n"
         "![The whole circuit: every part with its reference and value](schematic.svg)\n\n";

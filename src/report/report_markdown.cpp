@@ -314,7 +314,7 @@ std::string AlternativesSection(const DesignResult& r) {
 std::string ReportMarkdown(const DesignResult& r) {
   std::string md = Header(r) + SpecSection(r.check.spec) + WindowSection(r);
   if (!r.feasible) return md + RemediesSection(r);
-  return md + CircuitSection(r) + FrontEndSection(r) + OperatingPointSection(r) + ValidationSection(r) + LowSpeedSection(r) +
+  return md + CircuitSection(r) + FrontEndSection(r) + OperatingPointSection(r) + ValidationSection(r) + LowSpeedSection(r) + StandstillSection(r) +
          TemperatureSection(r) + ToleranceSection(r) + DiscSection(r) + CalibrationSection(r) + BoardSection(r) + AlternativesSection(r);
 }
 

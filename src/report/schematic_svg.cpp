@@ -337,9 +337,93 @@ void DrawFrontEnd(Canvas& c, const Board& b) {
 
 }  // namespace
 
+// An IC drawn as one box with its pins as rows: left pins' wires end in net labels on the left,
+// right pins' on the right (a no-connect mark where the pin is open); the pin texts sit inside
+// the box. Power pins are named under it. Returns the box's bottom.
+double IcBlock(Canvas& c, const Board& b, const std::string& ref, double x, double y, double w,
+               const std::vector<std::string>& left, const std::vector<std::string>& right, const std::string& power) {
+  const BoardPart* p = b.Find(ref);
+  const size_t rows = std::max(left.size(), right.size());
+  const double h = 20.0 * static_cast<double>(rows) + 10;
+  c.Box(x, y, w, h);
+  c.Text(x + w / 2, y - 18, ref, 10, "middle", true);
+  c.Text(x + w / 2, y - 5, p->value, 10, "middle");
+  const auto row = [&](const std::string& name, size_t i, bool on_left) {
+    const double yy = y + 20 + 20.0 * static_cast<double>(i);
+    const std::string num = PinNumber(b, ref, name), net = NetOf(b, ref, name);
+    c.Text(on_left ? x + 4 : x + w - 4, yy + 4, num + " " + name, 9, on_left ? "start" : "end");
+    const double x0 = on_left ? x : x + w, x1 = on_left ? x - 24 : x + w + 24;
+    c.Wire(x0, yy, x1, yy);
+    if (net.empty()) {
+      c.NoConnect(x1, yy);
+    } else {
+      c.Label(x1, yy, net, !on_left);
+    }
+  };
+  for (size_t i = 0; i < left.size(); ++i) row(left[i], i, true);
+  for (size_t i = 0; i < right.size(); ++i) row(right[i], i, false);
+  c.Text(x + w / 2, y + h + 14, power, 9, "middle");
+  return y + h;
+}
+
+// The standstill detector (U6, U7, R30/C30, R31/C31, D2-D4, R32, TP7) as a row at y0: the ICs
+// with labelled pins, the timing parts between VDD, their node's label and ground, the diode AND
+// into MOVING.
+void DrawStandstill(Canvas& c, const Board& b, double y0) {
+  if (b.Find("U6") == nullptr) return;
+  c.Text(30, y0 - 40, "Standstill detector: MOVING (J3) low while the wheel is stopped or the loop settles", 11, "start",
+         true);
+  IcBlock(c, b, "U6", 140, y0, 130, {"TRP1", "TRN1", "R1", "TRP2", "TRN2", "R2"},
+          {"Q1", "QN1", "RXCX1", "CX1", "Q2", "QN2", "RXCX2", "CX2"}, "16 VDD, 8 VSS");
+  IcBlock(c, b, "U7", 470, y0, 110, {"CLK1", "D1", "R1", "S1"}, {"Q1", "QN1"},
+          "14 VDD, 7 VSS; flip-flop 2 (8-13): inputs to VSS");
+  // R_X from VDD to the RxCx node, C_X from it to ground.
+  double x = 730;
+  for (const auto& [rref, cref] : std::vector<std::pair<std::string, std::string>>{{"R30", "C30"}, {"R31", "C31"}}) {
+    const std::string node = NetOf(b, rref, "~") == "VDD" ? b.Find(rref)->pins[1].net : b.Find(rref)->pins[0].net;
+    c.Supply(x, y0 + 10, "VDD");
+    c.Resistor(x, y0 + 10, x, y0 + 70);
+    c.Text(x - 10, y0 + 36, rref, 10, "end", true);
+    c.Text(x - 10, y0 + 49, Value(b, rref), 10, "end");
+    c.Dot(x, y0 + 70);
+    c.Wire(x, y0 + 70, x + 24, y0 + 70);
+    c.Label(x + 24, y0 + 70, node, true);
+    c.Capacitor(x, y0 + 70, x, y0 + 120);
+    c.Ground(x, y0 + 120);
+    c.Text(x - 10, y0 + 94, cref, 10, "end", true);
+    c.Text(x - 10, y0 + 107, Value(b, cref), 10, "end");
+    x += 150;
+  }
+  // D2-D4: cathode at the output (left), anode on the MOVING bus (right); R32 up to VADC.
+  const double bus = x + 130;
+  int i = 0;
+  for (const char* ref : {"D2", "D3", "D4"}) {
+    const BoardPart* d = b.Find(ref);
+    const double y = y0 + 30 + 45.0 * i++;
+    c.Label(x, y, d->pins[0].net, false);
+    c.Wire(x, y, x + 50, y);
+    c.Raw(fmt::format("<path d=\"M{0:g} {1:g} l12 -7 l0 14 z\" fill=\"white\"/>\n", x + 50, y));  // points left
+    c.Raw(fmt::format("<line x1=\"{0:g}\" y1=\"{1:g}\" x2=\"{0:g}\" y2=\"{2:g}\" stroke-width=\"1.5\"/>\n", x + 50, y - 7,
+                      y + 7));
+    c.Wire(x + 62, y, bus, y);
+    c.Dot(bus, y);
+    c.Text(x + 56, y - 12, ref, 10, "middle", true);
+    c.Text(x + 90, y - 6, d->value, 9, "middle");
+  }
+  const double top = y0 + 30, bottom = y0 + 120;
+  c.Wire(bus, top, bus, bottom);
+  c.Resistor(bus, top - 70, bus, top);
+  c.Supply(bus, top - 70, "VADC");
+  c.Text(bus + 10, top - 38, "R32", 10, "start", true);
+  c.Text(bus + 10, top - 25, Value(b, "R32"), 10, "start");
+  c.Wire(bus, bottom, bus + 60, bottom);
+  c.Label(bus + 60, bottom, "MOVING", true);
+  c.TestPoint(bus + 30, bottom, "TP7", 25);
+}
+
 SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   Canvas c;
-  const double W = 1620, H = 860;
+  const double W = 1620, H = b.Find("U6") != nullptr ? 1120 : 860;
   c.Text(20, 26, fmt::format("tachopll: {}", title), 14, "start", true);
   c.Text(20, 44, "Nets with the same name are joined (VDD, GND, VADC and the blue labels); pin numbers are the data sheets'.",
          10);
@@ -608,7 +692,8 @@ SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
     c.Text(x + 14, yb + 11, p.value, 10);
     // Which IC it decouples, from its rationale's supply pin: the board's order C11 U1 … C15 U5.
     static const std::map<std::string, std::string> at{{"C11", "at U1"}, {"C12", "at U2"}, {"C13", "at U3"},
-                                                       {"C14", "at U4"}, {"C15", "at U5"}, {"C16", "bulk, at J2"}};
+                                                       {"C14", "at U4"}, {"C15", "at U5"}, {"C16", "bulk, at J2"},
+                                                       {"C18", "at U6"}, {"C19", "at U7"}};
     c.Text(x + 14, yb + 24, at.count(p.ref) ? at.at(p.ref) : "", 9);
     x += 120;
   }
@@ -617,6 +702,7 @@ SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   c.Ground(x + 20, yb + 20);
 
   c.EndShift();
+  DrawStandstill(c, b, 930);
   // The sheet grows to what was drawn (a wide readout chain), with a 20 px margin.
   double right = W;
   for (const SchematicText& t : c.out.texts) right = std::max(right, t.x1 + 20);

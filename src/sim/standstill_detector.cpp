@@ -16,6 +16,12 @@ struct State {
   }
   void Rise(double r, const StandstillTiming& timing) {
     const bool qa_before = r < last_rise + timing.timeout_s;  // Q_a is high on [last, last + T_a)
+    if (!timing.rate_check) {
+      if (!qa_before) holdoff_until = r + timing.holdoff_s;  // Q_a rises here
+      ff = true;
+      last_rise = r;
+      return;
+    }
     if (qa_before && !ff) holdoff_until = r + timing.holdoff_s;
     ff = qa_before;
     last_rise = r;

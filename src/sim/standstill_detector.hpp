@@ -11,6 +11,9 @@ namespace tachopll {
 struct StandstillTiming {
   double timeout_s{0.0};  ///< T_a: half A's pulse, retriggered by every SIG rising edge
   double holdoff_s{0.0};  ///< T_b: half B's pulse, triggered when the rate check passes again
+  /// false: no flip-flop, MOVING = Q_a AND NOT Q_b with Q_b triggered by Q_a rising (a bare
+  /// edge timeout, for comparison: the first edge after a stop already counts as moving).
+  bool rate_check{true};
 };
 
 /// What the detector tells the host at each instant.

@@ -25,6 +25,10 @@ TEST_CASE("Standstill detector: the hand-worked timing of a stop and a restart")
   const StandstillFlags no_holdoff = DetectStandstill(edges, 0.0, times, {1.5, 0.0});
   REQUIRE(no_holdoff.rises.size() == 1);
   CHECK(no_holdoff.rises[0] == Approx(10.5));
+  // A bare timeout (no rate check) counts the first edge after the stop as moving.
+  const StandstillFlags bare = DetectStandstill(edges, 0.0, times, {1.5, 0.0, false});
+  REQUIRE(bare.rises.size() == 1);
+  CHECK(bare.rises[0] == Approx(10.0));
   // A timeout shorter than the edges' spacing flags every interval: MOVING never stays up.
   const StandstillFlags short_timeout = DetectStandstill(edges, 0.0, {0.5, 1.5, 2.5}, {0.9, 0.0});
   CHECK(short_timeout.moving == std::vector<bool>{true, false, false});
