@@ -74,6 +74,7 @@ add_library(tachopll_core STATIC
   src/sim/pll_simulator.cpp
   src/sim/averaged_pll_simulator.cpp
   src/sim/standstill_detector.cpp
+  src/sim/direction_detector.cpp
   src/sim/run_size.cpp
   src/sim/experiment.cpp
   src/sim/estimators/estimators.cpp
@@ -96,6 +97,7 @@ add_library(tachopll_core STATIC
   src/design/opamp_choice.cpp
   src/design/sensor_interface.cpp
   src/design/standstill.cpp
+  src/design/direction.cpp
   src/design/board.cpp
   src/design/bring_up.cpp
   src/design/feasibility_map.cpp

@@ -23,7 +23,7 @@ const std::vector<FlagDoc>& SimulateFlags() {
   static const std::vector<FlagDoc> flags = {
       {FlagSpec::Text("--profile"), "NAME|FILE.csv",
        "square, triangle, chirp, step, ramp, stop, hold-min-speed, hold-max-speed, step-min-speed,\n"
-       "                   phase-kick-min-speed, unlocked-start, range-steps, or a CSV of t_s,speed_m_s"},
+       "                   phase-kick-min-speed, unlocked-start, range-steps, reverse, or a CSV of t_s,speed_m_s"},
       {FlagSpec::Real("--duration", 0.0, 3600.0), "S", "run the profile for S seconds"},
       {FlagSpec::Text("--csv"), "OUT", "write the time series (one row per ADC sample)"},
       SeedFlag("encoder hole errors and jitter (default 1)"),

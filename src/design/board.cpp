@@ -265,6 +265,9 @@ Board BuildBoard(const DesignResult& r) {
   const bool post = !d.filter.post.empty();
   const SigFrontEnd fe = DesignSigFrontEnd(s);
   const bool hc = vmax <= 6.0;
+  // B is wired whenever the encoder has it: the 4× front end doubles it, the direction
+  // flip-flop (U7's second half) reads it at every front end.
+  const bool two_channels = s.encoder.channels == 2;
 
   // U1: the PLL. Pin names are the data sheet's; INH (5) to VSS enables the VCO and follower.
   {
@@ -351,10 +354,10 @@ Board BuildBoard(const DesignResult& r) {
       n["2Y"] = "SIG_FE";
       role += ", U5B inverts it back (pin 14 sees A's rising edges)";
     }
-    if (fe.kind == FrontEnd::k4x) {
+    if (two_channels) {
       n["4A"] = "B_IN";
       n["4Y"] = "B_SQ";
-      role += ", U5D squares B";
+      role += fe.kind == FrontEnd::k4x ? ", U5D squares B" : ", U5D squares B (for the direction flip-flop)";
     }
     for (const char* in : {"2A", "3A", "4A", "5A", "6A"}) n.emplace(in, "GND");  // unused inputs to VSS
     BoardPart u5;
@@ -461,7 +464,7 @@ Board BuildBoard(const DesignResult& r) {
   // reads high instead of floating) and 1 kΩ in series (limits the current into U5's input
   // diodes when the cable carries a spike or the encoder is powered before the board).
   const std::vector<std::array<std::string, 4>> channels =
-      fe.kind == FrontEnd::k4x ? std::vector<std::array<std::string, 4>>{{"R21", "R22", "ENC_A", "A_IN"}, {"R23", "R24", "ENC_B", "B_IN"}}
+      two_channels ? std::vector<std::array<std::string, 4>>{{"R21", "R22", "ENC_A", "A_IN"}, {"R23", "R24", "ENC_B", "B_IN"}}
                                : std::vector<std::array<std::string, 4>>{{"R21", "R22", "ENC_A", "A_IN"}};
   // A bare slot sensor: R21 (R23) is its phototransistor's load, sized to saturate it in every
   // lit hole, and R26 (R27) sets its LED's current (DesignSensorInterface).
@@ -550,10 +553,23 @@ Board BuildBoard(const DesignResult& r) {
     BoardPart u7;
     u7.ref = "U7";
     OrderIc(u7, *ff, smd);
-    u7.rationale = "standstill rate check: flip-flop 1 samples U6's Q_a at each SIG rising edge (high: the last "
-                   "interval was shorter than T_a); flip-flop 2 unused, its inputs tied to VSS";
-    u7.pins = IcPins(*ff, {{"Q1", "SS_FF"}, {"CLK1", "SIG"}, {"R1", "GND"}, {"D1", "SS_QA"}, {"S1", "GND"},
-                           {"VSS", "GND"}, {"S2", "GND"}, {"D2", "GND"}, {"R2", "GND"}, {"CLK2", "GND"}, {"VDD", "VDD"}});
+    std::map<std::string, std::string> n7{{"Q1", "SS_FF"}, {"CLK1", "SIG"}, {"R1", "GND"}, {"D1", "SS_QA"}, {"S1", "GND"},
+                                          {"VSS", "GND"},  {"S2", "GND"},   {"R2", "GND"}, {"VDD", "VDD"}};
+    if (r.direction.present) {
+      // Clocked by U5A's output (A's falling edges), D = U5D's (B inverted): Q = 1 backward, /Q = DIR.
+      n7["CLK2"] = "A_SQ";
+      n7["D2"] = "B_SQ";
+      n7["QN2"] = "DIR_Q";
+      u7.rationale = "flip-flop 1: the standstill rate check (samples U6's Q_a at each SIG rising edge: high when the "
+                     "last interval was shorter than T_a); flip-flop 2: the direction (stores B at A's falling edges, "
+                     "/Q high forward)";
+    } else {
+      n7["CLK2"] = "GND";
+      n7["D2"] = "GND";
+      u7.rationale = "standstill rate check: flip-flop 1 samples U6's Q_a at each SIG rising edge (high: the last "
+                     "interval was shorter than T_a); flip-flop 2 unused, its inputs tied to VSS";
+    }
+    u7.pins = IcPins(*ff, n7);
     b.parts.push_back(u7);
     const auto timing = [&](const std::string& rref, const std::string& cref, const MonostableParts& m,
                             const std::string& node, const std::string& what) {
@@ -595,6 +611,25 @@ Board BuildBoard(const DesignResult& r) {
       }
       dd.rationale = fmt::format("MOVING's diode AND: {} low pulls MOVING low", from);
       b.parts.push_back(dd);
+    }
+    if (r.direction.present) {
+      BoardPart d5;
+      d5.ref = "D5";
+      d5.value = "1N4148";
+      d5.symbol = "Device:D";
+      d5.voltage = "75V";
+      d5.pins = {{"1", "K", "DIR_Q"}, {"2", "A", "DIR"}};
+      d5.footprint = smd ? "Diode_SMD:D_SOD-123" : "Diode_THT:D_DO-35_SOD27_P7.62mm_Horizontal";
+      d5.manufacturer = smd ? "Diodes Incorporated" : "onsemi";
+      d5.mpn = smd ? "1N4148W-7-F" : "1N4148TR";
+      d5.datasheet = smd ? "https://www.diodes.com/assets/Datasheets/ds30086.pdf" : "https://www.onsemi.com/pdf/datasheet/1n914-d.pdf";
+      d5.description = smd ? "switching diode, 75 V, SOD-123" : "switching diode, 75 V, DO-35";
+      d5.rationale = "DIR's level shift to the host: U7's /Q2 low pulls DIR low, high leaves it at VADC through R33";
+      b.parts.push_back(d5);
+      BoardPart dpull = TwoPin("R33", "100k", "VADC", "DIR");
+      OrderResistor(dpull, 100e3, s.parts.resistor_tolerance, smd);
+      dpull.rationale = "DIR's pull-up to the host's logic supply VADC (J3): high forward";
+      b.parts.push_back(dpull);
     }
     BoardPart pull = TwoPin("R32", "100k", "VADC", "MOVING");
     OrderResistor(pull, 100e3, s.parts.resistor_tolerance, smd);
@@ -640,10 +675,10 @@ Board BuildBoard(const DesignResult& r) {
 
   // Connectors and test points.
   std::vector<std::string> enc{"ENC_A"};
-  if (fe.kind == FrontEnd::k4x) enc.push_back("ENC_B");
+  if (two_channels) enc.push_back("ENC_B");
   if (sensor.slot) {
     enc.push_back("LED_A");
-    if (fe.kind == FrontEnd::k4x && s.encoder.sensor.emitters == 2) enc.push_back("LED_B");
+    if (two_channels && s.encoder.sensor.emitters == 2) enc.push_back("LED_B");
     enc.push_back("GND");
     Connector(b, "J1", enc, false,
               "slot sensor: phototransistor collector(s) to ENC_A (ENC_B), IR LED anode(s) to LED_A (LED_B), LED "
@@ -728,7 +763,12 @@ Board BuildBoard(const DesignResult& r) {
       b.parts.push_back(z);
     }
   }
-  if (ss.present) {
+  if (ss.present && r.direction.present) {
+    Connector(b, "J3", {"ADC", "GND", "VADC", "MOVING", "DIR"}, true,
+              fmt::format("to the host: the reading for its ADC, ground, the ADC's own supply ({:g} V){}, MOVING "
+                          "(a logic input: low, read the speed as zero) and DIR (high forward: the reading's sign)",
+                          s.adc.vref.value(), post ? " for U3, R32 and R33" : " for R32 and R33"));
+  } else if (ss.present) {
     Connector(b, "J3", {"ADC", "GND", "VADC", "MOVING"}, true,
               fmt::format("to the host: the reading for its ADC, ground, the ADC's own supply ({:g} V){} and MOVING "
                           "(a logic input: low, read the speed as zero)",

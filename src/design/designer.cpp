@@ -113,6 +113,10 @@ void Finish(const DesignContext& c, const DesignOptions& options, DesignResult& 
   if (!r.standstill.meets) {
     r.findings.push_back(MakeFinding(Severity::kWarning, "standstill", "", NAN, NAN, "", r.standstill.message));
   }
+  r.direction = CheckDirection(c.spec, r.chosen.snapped, c.w, r.standstill, options.seed);
+  if (r.direction.present && !r.direction.meets) {
+    r.findings.push_back(MakeFinding(Severity::kWarning, "direction", "", NAN, NAN, "", r.direction.message));
+  }
   r.times.validate += Lap(t0);
 }
 

@@ -10,6 +10,7 @@
 #include "design/monte_carlo.hpp"
 #include "design/netlist_stimulus.hpp"
 #include "design/spec_check.hpp"
+#include "design/direction.hpp"
 #include "design/standstill.hpp"
 #include "design/validation.hpp"
 #include "spec/finding.hpp"
@@ -70,6 +71,7 @@ struct DesignResult {
   SpiceRun netlist;                      ///< the stimulus of netlist.cir
   BringUpBands bring_up;                 ///< what the bench reads at bring-up, with its Monte Carlo range
   StandstillDesign standstill;           ///< the standstill detector and its stop run
+  DirectionCheck direction;              ///< a two-channel encoder's signed reading on the reverse run
   StageTimes times;                      ///< wall time per stage
   /// The front ends compared (one row, the spec's, unless pll.front_end is "auto"); the check's
   /// spec carries the chosen one.

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "chips/eseries.hpp"
+#include "chips/passive_library.hpp"
 #include "sim/experiment.hpp"
 
 namespace tachopll {
@@ -14,12 +15,15 @@ namespace {
 
 // The E-series R_X·C_X pair for `target_s`: among the pairs inside the ranges whose product is
 // ≥ target and within 5 % of the smallest such product, the one with the smallest C_X (a film or
-// C0G part stays small and cheap); R_X and C_X from the spec's series.
-MonostableParts PickRc(double target_s, ESeries rseries, ESeries cseries, double tolerance) {
+// C0G part stays small and cheap); R_X and C_X from the spec's series, C_X where a timing dielectric
+// is sold for the mounting.
+MonostableParts PickRc(double target_s, ESeries rseries, ESeries cseries, double tolerance, bool smd, double vmax) {
   MonostableParts m;
   m.target_s = target_s;
   std::vector<std::pair<double, double>> pairs;  // (R, C)
   for (double c : ValuesBetween(kMinCx, kMaxCx, cseries)) {
+    // Only values a timing dielectric (C0G, film) is sold at for this mounting.
+    if (PassiveLibrary::Builtin().DielectricFor("timing", c, smd, vmax) == nullptr) continue;
     const double r_needed = std::max(target_s / c, kMinRx);
     if (r_needed > kMaxRx) continue;
     double r = Nearest(r_needed, rseries);
@@ -41,41 +45,92 @@ MonostableParts PickRc(double target_s, ESeries rseries, ESeries cseries, double
   return m;
 }
 
+// One run through standstill: its readings (magnitudes) against |u|, and each stop (the wheel at
+// rest: |u| < 1 % of the lowest speed once the reference is 0) with the restart that ends it
+// (the reference leaving 0).
 struct StopRun {
   std::vector<double> t, truth, reading;
   const std::vector<EncoderEdge>* edges{nullptr};
   double t_begin{0.0};
-  double stop_at{0.0}, restart_at{0.0};
+  std::vector<std::pair<double, double>> stops;  // (stop_at, restart_at)
 };
 
-// MOVING over the stop run for one timing, and the figures it gives.
+StopRun MakeRun(const PreparedProfile& q, const PllRunResult& run, double vmin) {
+  StopRun r;
+  r.t = q.t;
+  r.truth = q.truth;
+  for (double& u : r.truth) u = std::abs(u);
+  r.reading = Speeds(run);
+  r.edges = &q.edges;
+  r.t_begin = q.t_begin;
+  size_t k = 0;
+  const size_t n = q.t.size();
+  while (k < n) {
+    while (k < n && q.reference[k] != 0.0) ++k;  // to the next zero plateau of the reference
+    while (k < n && q.reference[k] == 0.0 && std::abs(q.truth[k]) >= 0.01 * vmin) ++k;
+    if (k >= n || q.reference[k] != 0.0) continue;
+    const double stop_at = q.t[k];
+    while (k < n && q.reference[k] == 0.0) ++k;
+    if (k >= n) break;
+    r.stops.push_back({stop_at, q.t[k - 1]});
+  }
+  return r;
+}
+
+// MOVING over a run for one timing, and the worst figures over its stops.
 struct Gated {
-  StandstillFlags flags;
-  double last_fall_before_restart{NAN};
-  double first_rise_after_restart{NAN};
-  double peak_excess{0.0};
-  double last_excess_at{NAN};  // the last sample after the restart reading too high while MOVING
+  double time_to_zero{-std::numeric_limits<double>::infinity()};
+  double reacquire{0.0};
+  double settle{0.0};       // rate check back → the last reading too high while MOVING
+  double peak_excess{0.0};  // while MOVING, anywhere in the run
 };
 
 Gated Gate(const StopRun& run, const StandstillTiming& timing) {
   Gated g;
-  g.flags = DetectStandstill(*run.edges, run.t_begin, run.t, timing);
-  for (double f : g.flags.falls) {
-    if (f < run.restart_at) g.last_fall_before_restart = f;
-  }
-  for (double r : g.flags.rises) {
-    if (r >= run.restart_at) {
-      g.first_rise_after_restart = r;
-      break;
+  const StandstillFlags flags = DetectStandstill(*run.edges, run.t_begin, run.t, timing);
+  for (size_t i = 0; i < run.stops.size(); ++i) {
+    const auto [stop_at, restart_at] = run.stops[i];
+    const double next = i + 1 < run.stops.size() ? run.stops[i + 1].first : std::numeric_limits<double>::infinity();
+    double last_fall = NAN, first_rise = NAN, last_excess = NAN;
+    for (double f : flags.falls) {
+      if (f < restart_at) last_fall = f;
     }
+    for (double r : flags.rises) {
+      if (r >= restart_at) {
+        first_rise = r;
+        break;
+      }
+    }
+    for (size_t k = 0; k < run.t.size(); ++k) {
+      if (flags.moving[k] && run.t[k] >= restart_at && run.t[k] < next &&
+          run.reading[k] - run.truth[k] > kPeakExcessLimitMps) {
+        last_excess = run.t[k];
+      }
+    }
+    g.time_to_zero = std::max(g.time_to_zero, std::isfinite(last_fall) ? last_fall - stop_at
+                                                                       : std::numeric_limits<double>::infinity());
+    g.reacquire = std::max(g.reacquire, std::isfinite(first_rise) && first_rise < next
+                                            ? first_rise - restart_at
+                                            : std::numeric_limits<double>::infinity());
+    if (std::isfinite(last_excess) && std::isfinite(first_rise)) g.settle = std::max(g.settle, last_excess - first_rise);
   }
   for (size_t k = 0; k < run.t.size(); ++k) {
-    if (!g.flags.moving[k]) continue;
-    const double excess = run.reading[k] - run.truth[k];
-    g.peak_excess = std::max(g.peak_excess, excess);
-    if (run.t[k] >= run.restart_at && excess > kPeakExcessLimitMps) g.last_excess_at = run.t[k];
+    if (flags.moving[k]) g.peak_excess = std::max(g.peak_excess, run.reading[k] - run.truth[k]);
   }
   return g;
+}
+
+// The worst of each figure over the runs.
+Gated Worst(const std::vector<StopRun>& runs, const StandstillTiming& timing) {
+  Gated w;
+  for (const StopRun& r : runs) {
+    const Gated g = Gate(r, timing);
+    w.time_to_zero = std::max(w.time_to_zero, g.time_to_zero);
+    w.reacquire = std::max(w.reacquire, g.reacquire);
+    w.settle = std::max(w.settle, g.settle);
+    w.peak_excess = std::max(w.peak_excess, g.peak_excess);
+  }
+  return w;
 }
 
 }  // namespace
@@ -90,52 +145,44 @@ StandstillDesign DesignStandstill(const Spec& spec, const CircuitDesign& design,
   const ESeries cseries = ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12);
   s.tolerance = spec.parts.resistor_tolerance + spec.parts.capacitor_tolerance + kMonostableTolerance;
 
-  const Experiment ex(spec, {NamedProfile(ProfileId::kHoldMinSpeed, spec, w), NamedProfile(ProfileId::kStop, spec, w)},
+  // The hold at the lowest speed sizes the timeout; the stop and the reverse run (two stops,
+  // the second after a backward leg) size the hold-off and check both.
+  const Experiment ex(spec,
+                      {NamedProfile(ProfileId::kHoldMinSpeed, spec, w), NamedProfile(ProfileId::kStop, spec, w),
+                       NamedProfile(ProfileId::kReverse, spec, w)},
                       seed);
   const PllCircuit circuit = BuildCircuit(spec, design);
   // The timeout: above the longest interval at the lowest speed at its low corner, so that a
   // wheel at the lowest speed never reads as stopped.
   const PreparedProfile& hold = ex.at(0);
   s.longest_interval_s = LongestRiseInterval(hold.edges, 0.0, hold.t_end);
-  s.timeout = PickRc(kTimeoutMargin * s.longest_interval_s / (1 - s.tolerance), rseries, cseries, s.tolerance);
+  s.timeout = PickRc(kTimeoutMargin * s.longest_interval_s / (1 - s.tolerance), rseries, cseries, s.tolerance,
+                     spec.parts.smd, spec.SupplyMaxV());
 
-  // The stop run, reading against truth.
-  const PreparedProfile& stop = ex.at(1);
-  const Experiment::Run run = ex.RunProfile(circuit, 1);
-  StopRun r;
-  r.t = stop.t;
-  r.truth = stop.truth;
-  r.reading = Speeds(run.pll);
-  r.edges = &stop.edges;
-  r.t_begin = stop.t_begin;
   const double vmin = spec.motion.min_speed.value();
-  size_t k = 0;
-  while (k < stop.reference.size() && stop.reference[k] > 0) ++k;
-  while (k < stop.truth.size() && std::abs(stop.truth[k]) >= 0.01 * vmin) ++k;
-  r.stop_at = k < stop.t.size() ? stop.t[k] : stop.t_end;
-  while (k < stop.reference.size() && stop.reference[k] <= 0) ++k;
-  r.restart_at = k < stop.t.size() ? stop.t[std::max<size_t>(k, 1) - 1] : stop.t_end;
-  s.stop_at_s = r.stop_at;
-  s.restart_at_s = r.restart_at;
+  std::vector<PllRunResult> pll;
+  std::vector<StopRun> runs;
+  for (size_t i : {size_t{1}, size_t{2}}) pll.push_back(ex.RunProfile(circuit, i).pll);
+  for (size_t i = 0; i < pll.size(); ++i) runs.push_back(MakeRun(ex.at(i + 1), pll[i], vmin));
+  if (!runs[0].stops.empty()) {
+    s.stop_at_s = runs[0].stops[0].first;
+    s.restart_at_s = runs[0].stops[0].second;
+  }
 
   // The hold-off: long enough to mask the reading's settling once the rate check passes again
   // (earliest corner: the longest timeout passes it first), never shorter than two intervals.
-  const Gated ungated = Gate(r, {s.timeout.max_s, 0.0});
+  const Gated ungated = Worst(runs, {s.timeout.max_s, 0.0});
   s.ungated_peak_excess_m_s = ungated.peak_excess;
-  s.bare_peak_excess_m_s = Gate(r, {s.timeout.max_s, 0.0, false}).peak_excess;
-  if (std::isfinite(ungated.last_excess_at) && std::isfinite(ungated.first_rise_after_restart)) {
-    s.settle_s = std::max(0.0, ungated.last_excess_at - ungated.first_rise_after_restart);
-  }
+  s.bare_peak_excess_m_s = Worst(runs, {s.timeout.max_s, 0.0, false}).peak_excess;
+  s.settle_s = ungated.settle;
   const double holdoff_target = std::max(kHoldoffMargin * s.settle_s, 2.0 * s.longest_interval_s) / (1 - s.tolerance);
-  s.holdoff = PickRc(holdoff_target, rseries, cseries, s.tolerance);
+  s.holdoff = PickRc(holdoff_target, rseries, cseries, s.tolerance, spec.parts.smd, spec.SupplyMaxV());
 
   // The checks, each at its worst corner.
-  const Gated stopping = Gate(r, {s.timeout.max_s, s.holdoff.min_s});
-  const Gated late = Gate(r, {s.timeout.min_s, s.holdoff.max_s});
-  s.time_to_zero_s = std::isfinite(stopping.last_fall_before_restart) ? stopping.last_fall_before_restart - r.stop_at
-                                                                      : std::numeric_limits<double>::infinity();
-  s.reacquire_s = std::isfinite(late.first_rise_after_restart) ? late.first_rise_after_restart - r.restart_at
-                                                               : std::numeric_limits<double>::infinity();
+  const Gated stopping = Worst(runs, {s.timeout.max_s, s.holdoff.min_s});
+  const Gated late = Worst(runs, {s.timeout.min_s, s.holdoff.max_s});
+  s.time_to_zero_s = stopping.time_to_zero;
+  s.reacquire_s = late.reacquire;
   s.peak_excess_m_s = std::max(stopping.peak_excess, late.peak_excess);
   s.present = s.timeout.r.value() > 0 && s.holdoff.r.value() > 0;
   if (!s.present) {

@@ -39,7 +39,8 @@ struct MonostableParts {
 };
 
 /// The standstill detector of a design (sim/standstill_detector.hpp's circuit) and its check on
-/// the `stop` profile (exact runs of the design on the design's disc).
+/// the `stop` and `reverse` profiles (exact runs of the design on the design's disc; every stop
+/// and restart of both, the worst of each figure).
 struct StandstillDesign {
   bool present{false};
   std::string message;              ///< what it does, or why it fails
@@ -48,9 +49,9 @@ struct StandstillDesign {
   MonostableParts timeout, holdoff;
   double tolerance{0.0};            ///< relative, R + C + chip, each monostable
   double settle_s{0.0};             ///< without a hold-off: rate check back → last reading too high
-  // The stop run, at the worst corners of the tolerances.
-  double stop_at_s{0.0};            ///< the wheel has stopped (|u| < 1 % of the lowest speed)
-  double restart_at_s{0.0};         ///< the reference leaves zero
+  // The stop and reverse runs, at the worst corners of the tolerances.
+  double stop_at_s{0.0};            ///< the stop run's wheel has stopped (|u| < 1 % of the lowest speed)
+  double restart_at_s{0.0};         ///< the stop run's reference leaves zero
   double time_to_zero_s{0.0};       ///< MOVING's last fall − stop_at (longest timeout)
   double time_to_zero_limit_s{0.0}; ///< kTimeToZeroPeriods / f_emin
   double reacquire_s{0.0};          ///< MOVING's rise − restart_at (shortest timeout, longest hold-off)

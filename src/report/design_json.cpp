@@ -292,6 +292,16 @@ json DesignJson(const DesignResult& r, const json& spec_json) {
                      {"adc_v", {fig(b.adc_min), fig(b.adc_max)}}};
   }
   j["standstill"] = StandstillJson(r.standstill);
+  if (r.direction.present) {
+    const DirectionCheck& d = r.direction;
+    j["direction"] = {{"meets", d.meets},
+                      {"message", d.message},
+                      {"duration_s", d.duration_s},
+                      {"wrong_sign_s", d.wrong_sign_s},
+                      {"peak_excess_m_s", d.peak_excess_m_s},
+                      {"rmse_signed_m_s", d.rmse_signed_m_s},
+                      {"rmse_unsigned_m_s", d.rmse_unsigned_m_s}};
+  }
   j["candidates"] = CandidatesJson(r.candidates);
   j["alternatives"] = AlternativesJson(spec, r.alternatives);
   j["hand_design"] = {{"topology", ToString(r.hand.topology)}, {"cost", r.hand.cost}};

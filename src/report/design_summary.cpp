@@ -34,6 +34,7 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
                                        r.tolerance.fidelity.exact_builds, r.tolerance.fidelity.bound)
                          : "every build exact");
   if (r.standstill.present && r.standstill.meets) out += "  standstill (MOVING on J3): " + r.standstill.message + "\n";
+  if (r.direction.present && r.direction.meets) out += "  direction (DIR on J3): " + r.direction.message + "\n";
   for (const Finding& f : r.findings) out += "  " + ReasonText(f) + "\n";
   out += fmt::format("wrote {}/design.json, report.md, report.html, bom.csv, netlist.cir and the plots\n", out_dir);
   return out;

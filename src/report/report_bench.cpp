@@ -219,8 +219,8 @@ std::string StandstillSection(const DesignResult& r) {
       FormatPartValue(d.holdoff.c.value(), false), FormatSi(d.holdoff.nominal_s, "s"), FormatSi(d.holdoff.min_s, "s"),
       FormatSi(d.holdoff.max_s, "s"), kHoldoffMargin, FormatSi(d.settle_s, "s"));
   md += fmt::format(
-      "The `stop` run (the wheel decelerates to rest at {:.3g} s, restarts at {:.3g} s), each figure at its worst "
-      "tolerance corner:\n\n| check | result | limit |\n|---|---|---|\n"
+      "The `stop` run (the wheel decelerates to rest at {:.3g} s, restarts at {:.3g} s) and the `reverse` run, each "
+      "figure the worst over their stops, at its worst tolerance corner:\n\n| check | result | limit |\n|---|---|---|\n"
       "| MOVING low after the wheel stops (longest T_a) | {} | ≤ {} after (2/f_emin) |\n"
       "| MOVING back after the restart (shortest T_a, longest T_b) | {} | ≤ {:g} s |\n"
       "| reading above the true speed while MOVING | {:.3g} m/s | ≤ {:g} m/s |\n"
@@ -232,6 +232,17 @@ std::string StandstillSection(const DesignResult& r) {
       FormatSi(d.time_to_zero_limit_s, "s"), std::isfinite(d.reacquire_s) ? FormatSi(d.reacquire_s, "s") : "never",
       kReacquireLimitS, d.peak_excess_m_s, kPeakExcessLimitMps, d.ungated_peak_excess_m_s, d.bare_peak_excess_m_s,
       d.meets ? "All three limits are met" : "**Not met**: " + d.message);
+  md += "The stop and the `reverse` run (forward, stop, backward at the same speed, stop, forward) both size the "
+        "hold-off and are both checked: the second restart, after the backward leg, is the slower one.\n\n";
+  if (r.direction.present) {
+    const DirectionCheck& dir = r.direction;
+    md += fmt::format(
+        "**Direction** (two-channel encoder): U7's second flip-flop stores B at A's falling edges (clocked by U5A's "
+        "output, D from U5D), and DIR = /Q (J3, through D5 and R33 at VADC) is high forward: B lags A by a quarter "
+        "cycle forward, so A falls inside B's high half, and inside its low half backward. The host reads "
+        "+speed or -speed while MOVING is high. On the `reverse` run: {}{}.\n\n",
+        dir.message, dir.meets ? "" : " (**not met**)");
+  }
   return md;
 }
 

@@ -242,6 +242,11 @@ void DrawFrontEnd(Canvas& c, const Board& b) {
   c.Wire(70, row, 100, row);
   EncoderInput(c, b, "R21", "R22", row, true);
   if (quad) c.Wire(70, pin_y["ENC_B"], 80, pin_y["ENC_B"]);  // B runs down to its own row
+  if (!quad && pin_y.count("ENC_B")) {
+    // B only feeds the direction flip-flop: its conditioning is drawn with the detector, by name.
+    c.Wire(70, pin_y["ENC_B"], 84, pin_y["ENC_B"]);
+    c.Label(84, pin_y["ENC_B"], "ENC_B", true);
+  }
   // J1's VDD, GND and LED pins carry those nets by name (the pin text says so): no stub drawn.
   // A slot sensor's LED resistors hang below J1, from VDD to the LED_A (LED_B) label.
   double lx = 40;
@@ -371,12 +376,16 @@ double IcBlock(Canvas& c, const Board& b, const std::string& ref, double x, doub
 // into MOVING.
 void DrawStandstill(Canvas& c, const Board& b, double y0) {
   if (b.Find("U6") == nullptr) return;
-  c.Text(30, y0 - 40, "Standstill detector: MOVING (J3) low while the wheel is stopped or the loop settles", 11, "start",
-         true);
+  c.Text(30, y0 - 40,
+         b.Find("D5") != nullptr
+             ? "Standstill and direction: MOVING (J3) low while the wheel is stopped or the loop settles; DIR high forward"
+             : "Standstill detector: MOVING (J3) low while the wheel is stopped or the loop settles",
+         11, "start", true);
   IcBlock(c, b, "U6", 140, y0, 130, {"TRP1", "TRN1", "R1", "TRP2", "TRN2", "R2"},
           {"Q1", "QN1", "RXCX1", "CX1", "Q2", "QN2", "RXCX2", "CX2"}, "16 VDD, 8 VSS");
-  IcBlock(c, b, "U7", 470, y0, 110, {"CLK1", "D1", "R1", "S1"}, {"Q1", "QN1"},
-          "14 VDD, 7 VSS; flip-flop 2 (8-13): inputs to VSS");
+  const bool dir = b.Find("D5") != nullptr;
+  IcBlock(c, b, "U7", 470, y0, 110, {"CLK1", "D1", "R1", "S1", "CLK2", "D2", "R2", "S2"}, {"Q1", "QN1", "Q2", "QN2"},
+          dir ? "14 VDD, 7 VSS; flip-flop 2: direction" : "14 VDD, 7 VSS; flip-flop 2 unused");
   // R_X from VDD to the RxCx node, C_X from it to ground.
   double x = 730;
   for (const auto& [rref, cref] : std::vector<std::pair<std::string, std::string>>{{"R30", "C30"}, {"R31", "C31"}}) {
@@ -419,11 +428,44 @@ void DrawStandstill(Canvas& c, const Board& b, double y0) {
   c.Wire(bus, bottom, bus + 60, bottom);
   c.Label(bus + 60, bottom, "MOVING", true);
   c.TestPoint(bus + 30, bottom, "TP7", 25);
+  if (const BoardPart* d5 = b.Find("D5")) {
+    // DIR: U7's /Q2 through D5, pulled up to VADC by R33.
+    const double dx = bus + 170, y = y0 + 75, node = dx + 110;
+    c.Label(dx, y, d5->pins[0].net, false);
+    c.Wire(dx, y, dx + 50, y);
+    c.Raw(fmt::format("<path d=\"M{0:g} {1:g} l12 -7 l0 14 z\" fill=\"white\"/>\n", dx + 50, y));
+    c.Raw(fmt::format("<line x1=\"{0:g}\" y1=\"{1:g}\" x2=\"{0:g}\" y2=\"{2:g}\" stroke-width=\"1.5\"/>\n", dx + 50, y - 7,
+                      y + 7));
+    c.Wire(dx + 62, y, node + 40, y);
+    c.Dot(node, y);
+    c.Text(dx + 56, y - 12, "D5", 10, "middle", true);
+    c.Text(dx + 56, y + 20, d5->value, 9, "middle");
+    c.Resistor(node, y - 70, node, y);
+    c.Supply(node, y - 70, "VADC");
+    c.Text(node + 10, y - 38, "R33", 10, "start", true);
+    c.Text(node + 10, y - 25, Value(b, "R33"), 10, "start");
+    c.Label(node + 40, y, "DIR", true);
+  }
+}
+
+// Channel B's conditioning when only the direction flip-flop uses it (at 4× the front end draws
+// it): J1's ENC_B through R23 (pull-up) and R24 into U5D, out as B_SQ.
+void DrawChannelB(Canvas& c, const Board& b, double y) {
+  c.Wire(60, y, 100, y);
+  c.Label(60, y, "ENC_B", false);
+  EncoderInput(c, b, "R23", "R24", y, true);
+  c.Gate(190, y - 9, 18, "1", true);
+  GatePins(c, b, "U5", {{"4A", y}}, 190, "4Y", 226, y);
+  c.Text(205, y - 14, "U5D", 10, "middle", true);
+  c.Wire(226, y, 250, y);
+  c.Label(250, y, "B_SQ", true);
 }
 
 SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   Canvas c;
-  const double W = 1620, H = b.Find("U6") != nullptr ? 1120 : 860;
+  const bool b_row = NetOf(b, "U5", "4A") == "B_IN" && NetOf(b, "U4", "1B") != "B_SQ";
+  const double ys = b_row ? 1010 : 930;  // the standstill row, below channel B's where drawn
+  const double W = 1620, H = b.Find("U6") != nullptr ? ys + 190 : (b_row ? 920 : 860);
   c.Text(20, 26, fmt::format("tachopll: {}", title), 14, "start", true);
   c.Text(20, 44, "Nets with the same name are joined (VDD, GND, VADC and the blue labels); pin numbers are the data sheets'.",
          10);
@@ -702,7 +744,8 @@ SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   c.Ground(x + 20, yb + 20);
 
   c.EndShift();
-  DrawStandstill(c, b, 930);
+  if (b_row) DrawChannelB(c, b, 870);
+  DrawStandstill(c, b, ys);
   // The sheet grows to what was drawn (a wide readout chain), with a 20 px margin.
   double right = W;
   for (const SchematicText& t : c.out.texts) right = std::max(right, t.x1 + 20);

@@ -171,7 +171,7 @@ MetresPerSecond Profile::SpeedBefore(Second time) const {
 
 namespace {
 
-constexpr std::array<std::pair<ProfileId, std::string_view>, 13> kProfileNames{{
+constexpr std::array<std::pair<ProfileId, std::string_view>, 14> kProfileNames{{
     {ProfileId::kSquare, "square"},
     {ProfileId::kTriangle, "triangle"},
     {ProfileId::kChirp, "chirp"},
@@ -184,6 +184,7 @@ constexpr std::array<std::pair<ProfileId, std::string_view>, 13> kProfileNames{{
     {ProfileId::kPhaseKickMinSpeed, "phase-kick-min-speed"},
     {ProfileId::kUnlockedStart, "unlocked-start"},
     {ProfileId::kRangeSteps, "range-steps"},
+    {ProfileId::kReverse, "reverse"},
     {ProfileId::kCsv, "csv"},
 }};
 
@@ -301,6 +302,17 @@ Profile NamedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& w) {
       const double t4 = t3 + mid / accel, end = t4 + period / 4;
       return Profile::Table("stop", {{0, mid}, {t1, mid}, {t2, 0.0}, {t3, 0.0}, {t4, mid}, {end, mid}},
                             Second(end), ProfileId::kStop);
+    }
+    case ProfileId::kReverse: {
+      // The stop's shape, then backward at the same speed and back (the encoder's disc turns the
+      // other way: its edges come as fast, the PLL reads the same magnitude).
+      const double mid = vmin + 0.5 * span, hold = period / 8;
+      const double t1 = hold, t2 = t1 + mid / decel, t3 = t2 + hold, t4 = t3 + mid / accel, t5 = t4 + hold;
+      const double t6 = t5 + mid / decel, t7 = t6 + hold, t8 = t7 + mid / accel, end = t8 + period / 4;
+      return Profile::Table("reverse",
+                            {{0, mid}, {t1, mid}, {t2, 0.0}, {t3, 0.0}, {t4, -mid}, {t5, -mid}, {t6, 0.0}, {t7, 0.0},
+                             {t8, mid}, {end, mid}},
+                            Second(end), ProfileId::kReverse);
     }
     case ProfileId::kHoldMaxSpeed:
       return Profile::Table("hold-max-speed", {{0.0, vmax}, {1.0, vmax}}, Second(1.0),

@@ -26,11 +26,12 @@ enum class ProfileId {
   kPhaseKickMinSpeed,  ///< the lowest speed held, the disc's phase kicked by ¼ cycle: ringing, slips
   kUnlockedStart,  ///< mid speed, started out of lock with VCO_IN at VDD (power-up): the ADC's worst
   kRangeSteps,    ///< lowest → highest → lowest (the netlist's stimulus)
+  kReverse,       ///< forward → stop → backward → stop → forward (direction, issue 14)
   kCsv,           ///< a table of the user's (a CSV file)
 };
 
 /// "square", "triangle", "chirp", "step", "ramp", "stop", "hold-min-speed", "hold-max-speed",
-/// "step-min-speed", "phase-kick-min-speed", "unlocked-start", "range-steps", "csv".
+/// "step-min-speed", "phase-kick-min-speed", "unlocked-start", "range-steps", "reverse", "csv".
 std::string ToString(ProfileId id);
 /// The inverse of ToString for the names a user may give (every id but kCsv); nullopt otherwise.
 std::optional<ProfileId> ProfileIdFromString(std::string_view name);

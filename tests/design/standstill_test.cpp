@@ -67,12 +67,17 @@ TEST_CASE("Standstill detector on the hobby kit: the hold-off masks the loop's s
   const StandstillDesign& s = f.s;
   REQUIRE(s.present);
   // Without the hold-off the reading overshoots by more than the limit once the rate check
-  // passes (measured 0.11 m/s); the hold-off, sized from that settling, brings it under.
+  // passes (measured 0.30 m/s, at the reverse run's second restart); the hold-off, sized from
+  // that settling, brings it under.
   CHECK(s.ungated_peak_excess_m_s > kPeakExcessLimitMps);
   CHECK(s.settle_s > 0);
   CHECK(s.holdoff.min_s >= kHoldoffMargin * s.settle_s * (1 - 1e-9));
   CHECK(s.peak_excess_m_s <= kPeakExcessLimitMps);
-  CHECK(s.meets);
+  // The price: MOVING returns later than 1 s after that restart (measured 1.16 s), and the
+  // design says so rather than passing a wrong reading.
+  CHECK(s.reacquire_s > kReacquireLimitS);
+  CHECK_FALSE(s.meets);
+  CHECK(s.message.find("after the restart (limit 1 s)") != std::string::npos);
 }
 
 TEST_CASE("Standstill detector: MOVING is low through the standstill and high before and after") {
