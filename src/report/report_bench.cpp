@@ -85,13 +85,21 @@ std::string BringUpChecks(const DesignResult& r) {
   if (r.standstill.present) {
     const StandstillDesign& ss = r.standstill;
     md += fmt::format(
-        "Standstill detector (TP7, MOVING; scope with TP4): with the generator at {} MOVING is high. Stop the "
-        "generator: MOVING falls {} ({} … {}) after its last rising edge. Start it again: MOVING stays low for the "
-        "first interval and then for T_b = {} ({} … {}). A MOVING that never rises points at U7 or D3; one that rises "
-        "at the first edge, at U7's D input (pin 5), which must be on U6's Q_a (pin 6).\n\n",
+        "Standstill detector (TP7, MOVING; scope with TP4). With JP1 open the generator also drives U6 and U7: use a "
+        "DC-coupled 0 … VDD square wave here, not the small AC-coupled signal of the trim. At {} MOVING is high. Stop "
+        "the generator by setting it to 0 V DC or clipping TP4 to TP6 (an output switched off floats and can make a "
+        "false edge): MOVING falls {} ({} … {}) after the last rising edge. Start it again: MOVING stays low for the "
+        "first interval and then for T_b = {} ({} … {}). If MOVING never rises, probe U7 pin 1 (the rate check: high "
+        "after the second edge), U6 pins 6 and 9, and R32 with VADC on J3 pin 3; if it never falls, U6 pin 6 (Q_a) "
+        "and D2.\n\n",
         FormatSi(b.f_min_hz, "Hz"), FormatSi(ss.timeout.nominal_s, "s"), FormatSi(ss.timeout.min_s, "s"),
         FormatSi(ss.timeout.max_s, "s"), FormatSi(ss.holdoff.nominal_s, "s"), FormatSi(ss.holdoff.min_s, "s"),
         FormatSi(ss.holdoff.max_s, "s"));
+    if (r.direction.present) {
+      md += "Direction (J3 pin 5, DIR): with the encoder connected and JP1 closed, turn the wheel forward by hand: DIR "
+            "is high; backward: low. Forward is the way B lags A; on the mirrored wheel of a differential drive swap A "
+            "and B at J1 (or invert the sign in the host).\n\n";
+    }
   }
   return md;
 }
@@ -200,8 +208,8 @@ std::string StandstillSection(const DesignResult& r) {
   std::string md =
       "## Standstill and restart\n\nBelow the lowest speed the PLL cannot track (PC2 drives VCO_IN to 0 V when SIG stops, and "
       "the first edges after a stop come too far apart for the loop), so the board tells the host when the reading "
-      "means nothing: **MOVING** (J3) is high while the wheel turns fast enough, and the host reads zero speed while it "
-      "is low. U6 (CD4538B) half A is retriggered by every SIG rising edge and stays high for T_a = R30·C30 after the "
+      "means nothing: **MOVING** (J3) is high while the wheel turns fast enough, and the host does not use the reading "
+      "while it is low. U6 (CD4538B) half A is retriggered by every SIG rising edge and stays high for T_a = R30·C30 after the "
       "last one; U7 (CD4013B) samples it at each SIG rising edge, so it is high only when the last interval was shorter "
       "than T_a (the speed is back above the threshold, not just one edge after a stop); U6 half B holds MOVING low for "
       "T_b = R31·C31 after that, while the loop settles. D2–D4 and R32 AND the three into MOVING at the host's logic "
@@ -221,7 +229,8 @@ std::string StandstillSection(const DesignResult& r) {
   md += fmt::format(
       "The `stop` run (the wheel decelerates to rest at {:.3g} s, restarts at {:.3g} s) and the `reverse` run, each "
       "figure the worst over their stops, at its worst tolerance corner:\n\n| check | result | limit |\n|---|---|---|\n"
-      "| MOVING low after the wheel stops (longest T_a) | {} | ≤ {} after (2/f_emin) |\n"
+      "| MOVING low, relative to the wheel coming to rest (longest T_a) | {} | ≤ {} after (2/f_emin, the disc's {} at "
+      "the lowest speed) |\n"
       "| MOVING back after the restart (shortest T_a, longest T_b) | {} | ≤ {:g} s |\n"
       "| reading above the true speed while MOVING | {:.3g} m/s | ≤ {:g} m/s |\n"
       "| the same without the hold-off | {:.3g} m/s | |\n| the same with a bare edge timeout (no U7) | {:.3g} m/s | |\n\n"
@@ -229,11 +238,23 @@ std::string StandstillSection(const DesignResult& r) {
       d.stop_at_s, d.restart_at_s,
       d.time_to_zero_s < 0 ? fmt::format("{} before", FormatSi(-d.time_to_zero_s, "s"))
                            : fmt::format("{} after", FormatSi(d.time_to_zero_s, "s")),
-      FormatSi(d.time_to_zero_limit_s, "s"), std::isfinite(d.reacquire_s) ? FormatSi(d.reacquire_s, "s") : "never",
+      FormatSi(d.time_to_zero_limit_s, "s"), FormatSi(d.f_emin_hz, "Hz"), std::isfinite(d.reacquire_s) ? FormatSi(d.reacquire_s, "s") : "never",
       kReacquireLimitS, d.peak_excess_m_s, kPeakExcessLimitMps, d.ungated_peak_excess_m_s, d.bare_peak_excess_m_s,
       d.meets ? "All three limits are met" : "**Not met**: " + d.message);
   md += "The stop and the `reverse` run (forward, stop, backward at the same speed, stop, forward) both size the "
-        "hold-off and are both checked: the second restart, after the backward leg, is the slower one.\n\n";
+        "hold-off and are both checked: the second restart, after the backward leg, is the slower one. These three "
+        "limits are tachopll's targets for a stop (issue 14), not keys of the spec: a miss is a warning and the verdict "
+        "above stands. The return time is the loop's settling after a long standstill (T_b masks it); a faster loop "
+        "shortens it.\n\n";
+  // What MOVING low means: the rate check passes once an interval is shorter than T_a, i.e.
+  // above v_min × (the longest interval at v_min) / T_a.
+  const double vmin = r.check.spec.motion.min_speed.value();
+  md += fmt::format(
+      "MOVING low does not mean stopped: it falls once the intervals grow past T_a, below about {:.3g} … {:.3g} m/s "
+      "(over T_a's tolerance; the reading is specified from {:g} m/s), and stays low through the restart until the "
+      "loop has settled. While it is low, count the encoder's edges in the host (the M method) for odometry and the "
+      "speed controller rather than taking the speed as zero.\n\n",
+      vmin * d.longest_interval_s / d.timeout.max_s, vmin * d.longest_interval_s / d.timeout.min_s, vmin);
   if (r.direction.present) {
     const DirectionCheck& dir = r.direction;
     md += fmt::format(
