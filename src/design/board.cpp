@@ -553,7 +553,9 @@ Board BuildBoard(const DesignResult& r) {
     BoardPart u7;
     u7.ref = "U7";
     OrderIc(u7, *ff, smd);
-    std::map<std::string, std::string> n7{{"Q1", "SS_FF"}, {"CLK1", "SIG"}, {"R1", "GND"}, {"D1", "SS_QA"}, {"S1", "GND"},
+    // Flip-flop 1's reset (active high) on C32/R34: a CMOS flip-flop powers up in either state, and
+    // a set Q_ff at power-up would let MOVING rise without the hold-off while C2 still charges.
+    std::map<std::string, std::string> n7{{"Q1", "SS_FF"}, {"CLK1", "SIG"}, {"R1", "U7_POR"}, {"D1", "SS_QA"}, {"S1", "GND"},
                                           {"VSS", "GND"},  {"S2", "GND"},   {"R2", "GND"}, {"VDD", "VDD"}};
     if (r.direction.present) {
       // Clocked by U5A's output (A's falling edges), D = U5D's (B inverted): Q = 1 backward, /Q = DIR.
@@ -586,6 +588,18 @@ Board BuildBoard(const DesignResult& r) {
       cx.rationale = fmt::format("{}: C_X (between U6's Cx and RxCx pins, Cx at VSS)", what);
       b.parts.push_back(cx);
     };
+    {
+      BoardPart por_c = TwoPin("C32", "10n", "VDD", "U7_POR");
+      OrderCapacitor(por_c, 10e-9, lib.Find("C0G"), s.parts.capacitor_tolerance, smd, "power-on reset");
+      por_c.rationale = "U7's power-on reset with R34: pin 4 follows VDD up and decays with 10 ms, so flip-flop 1 "
+                        "starts reset (Q_ff low: MOVING waits for the rate check and the hold-off)";
+      b.parts.push_back(por_c);
+      BoardPart por_r = TwoPin("R34", "1M", "U7_POR", "GND");
+      OrderResistor(por_r, 1e6, s.parts.resistor_tolerance, smd);
+      por_r.rationale = "U7's power-on reset with C32 (10 ms); at power-down C32 pulls pin 4 below VSS into its clamp "
+                        "diode, C·dV/dt (about 0.1 mA for 12 V in 1 ms)";
+      b.parts.push_back(por_r);
+    }
     timing("R30", "C30", ss.timeout, "SS_TA", "standstill timeout T_a");
     timing("R31", "C31", ss.holdoff, "SS_TB", "restart hold-off T_b");
     int k = 2;

@@ -213,7 +213,7 @@ std::string StandstillSection(const DesignResult& r) {
       "last one; U7 (CD4013B) samples it at each SIG rising edge, so it is high only when the last interval was shorter "
       "than T_a (the speed is back above the threshold, not just one edge after a stop); U6 half B holds MOVING low for "
       "T_b = R31·C31 after that, while the loop settles. D2–D4 and R32 AND the three into MOVING at the host's logic "
-      "supply (VADC). PW = R_X·C_X (Fairchild DS006000); tachopll budgets the chip's ±5 % on top of R and C.\n\n";
+      "supply (VADC); C32 and R34 reset U7 at power-up, so that MOVING waits for the rate check and the hold-off. PW = R_X·C_X (Fairchild DS006000); tachopll budgets the chip's ±5 % on top of R and C.\n\n";
   if (!d.present) return md + d.message + "\n\n";
   md += fmt::format(
       "| monostable | R | C | nominal | over tolerance ({:.0f} %) | set from |\n|---|---|---|---|---|---|\n"

@@ -428,6 +428,21 @@ void DrawStandstill(Canvas& c, const Board& b, double y0) {
   c.Wire(bus, bottom, bus + 60, bottom);
   c.Label(bus + 60, bottom, "MOVING", true);
   c.TestPoint(bus + 30, bottom, "TP7", 25);
+  {
+    // U7's power-on reset: C32 from VDD to the U7_POR node, R34 from it to ground.
+    const double px = b.Find("D5") != nullptr ? bus + 420 : bus + 170;
+    c.Supply(px, y0 + 10, "VDD");
+    c.Capacitor(px, y0 + 10, px, y0 + 60);
+    c.Text(px - 10, y0 + 34, "C32", 10, "end", true);
+    c.Text(px - 10, y0 + 47, Value(b, "C32"), 10, "end");
+    c.Dot(px, y0 + 60);
+    c.Wire(px, y0 + 60, px + 24, y0 + 60);
+    c.Label(px + 24, y0 + 60, "U7_POR", true);
+    c.Resistor(px, y0 + 60, px, y0 + 120);
+    c.Ground(px, y0 + 120);
+    c.Text(px - 10, y0 + 86, "R34", 10, "end", true);
+    c.Text(px - 10, y0 + 99, Value(b, "R34"), 10, "end");
+  }
   if (const BoardPart* d5 = b.Find("D5")) {
     // DIR: U7's /Q2 through D5, pulled up to VADC by R33.
     const double dx = bus + 170, y = y0 + 75, node = dx + 110;
