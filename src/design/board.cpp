@@ -187,6 +187,24 @@ std::vector<BoardPin> IcPins(const IcPart& ic, const std::map<std::string, std::
   return pins;
 }
 
+// A 1N4148 switching diode (SOD-123 or DO-35), cathode on `cathode`, anode on `anode`.
+BoardPart SwitchingDiode(const std::string& ref, const std::string& cathode, const std::string& anode, bool smd,
+                         std::string rationale) {
+  BoardPart d;
+  d.ref = ref;
+  d.value = "1N4148";
+  d.symbol = "Device:D";
+  d.voltage = "75V";
+  d.pins = {{"1", "K", cathode}, {"2", "A", anode}};
+  d.footprint = smd ? "Diode_SMD:D_SOD-123" : "Diode_THT:D_DO-35_SOD27_P7.62mm_Horizontal";
+  d.manufacturer = smd ? "Diodes Incorporated" : "onsemi";
+  d.mpn = smd ? "1N4148W-7-F" : "1N4148TR";
+  d.datasheet = smd ? "https://www.diodes.com/assets/Datasheets/ds30086.pdf" : "https://www.onsemi.com/pdf/datasheet/1n914-d.pdf";
+  d.description = smd ? "switching diode, 75 V, SOD-123" : "switching diode, 75 V, DO-35";
+  d.rationale = std::move(rationale);
+  return d;
+}
+
 // A keyed JST header: XH (2.5 mm) for the encoder and the supply, PH (2.0 mm) for the ADC, so
 // that the encoder's and the ADC's cables cannot be swapped.
 void Connector(Board& b, const std::string& ref, const std::vector<std::string>& nets, bool ph, const std::string& why) {
@@ -604,42 +622,13 @@ Board BuildBoard(const DesignResult& r) {
     timing("R31", "C31", ss.holdoff, "SS_TB", "restart hold-off T_b");
     int k = 2;
     for (const std::string& from : {std::string("SS_QA"), std::string("SS_FF"), std::string("SS_QBN")}) {
-      BoardPart dd;
-      dd.ref = fmt::format("D{}", k++);
-      dd.value = "1N4148";
-      dd.symbol = "Device:D";
-      dd.voltage = "75V";
-      dd.pins = {{"1", "K", from}, {"2", "A", "MOVING"}};
-      if (smd) {
-        dd.footprint = "Diode_SMD:D_SOD-123";
-        dd.manufacturer = "Diodes Incorporated";
-        dd.mpn = "1N4148W-7-F";
-        dd.datasheet = "https://www.diodes.com/assets/Datasheets/ds30086.pdf";
-        dd.description = "switching diode, 75 V, SOD-123";
-      } else {
-        dd.footprint = "Diode_THT:D_DO-35_SOD27_P7.62mm_Horizontal";
-        dd.manufacturer = "onsemi";
-        dd.mpn = "1N4148TR";
-        dd.datasheet = "https://www.onsemi.com/pdf/datasheet/1n914-d.pdf";
-        dd.description = "switching diode, 75 V, DO-35";
-      }
-      dd.rationale = fmt::format("MOVING's diode AND: {} low pulls MOVING low", from);
-      b.parts.push_back(dd);
+      b.parts.push_back(SwitchingDiode(fmt::format("D{}", k++), from, "MOVING", smd,
+                                       fmt::format("MOVING's diode AND: {} low pulls MOVING low", from)));
     }
     if (r.direction.present) {
-      BoardPart d5;
-      d5.ref = "D5";
-      d5.value = "1N4148";
-      d5.symbol = "Device:D";
-      d5.voltage = "75V";
-      d5.pins = {{"1", "K", "DIR_Q"}, {"2", "A", "DIR"}};
-      d5.footprint = smd ? "Diode_SMD:D_SOD-123" : "Diode_THT:D_DO-35_SOD27_P7.62mm_Horizontal";
-      d5.manufacturer = smd ? "Diodes Incorporated" : "onsemi";
-      d5.mpn = smd ? "1N4148W-7-F" : "1N4148TR";
-      d5.datasheet = smd ? "https://www.diodes.com/assets/Datasheets/ds30086.pdf" : "https://www.onsemi.com/pdf/datasheet/1n914-d.pdf";
-      d5.description = smd ? "switching diode, 75 V, SOD-123" : "switching diode, 75 V, DO-35";
-      d5.rationale = "DIR's level shift to the host: U7's /Q2 low pulls DIR low, high leaves it at VADC through R33";
-      b.parts.push_back(d5);
+      b.parts.push_back(SwitchingDiode("D5", "DIR_Q", "DIR", smd,
+                                       "DIR's level shift to the host: U7's /Q2 low pulls DIR low, high leaves it at "
+                                       "VADC through R33"));
       BoardPart dpull = TwoPin("R33", "100k", "VADC", "DIR");
       OrderResistor(dpull, 100e3, s.parts.resistor_tolerance, smd);
       dpull.rationale = "DIR's pull-up to the host's logic supply VADC (J3): high forward";

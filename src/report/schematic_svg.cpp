@@ -141,6 +141,11 @@ class Canvas {
     body_ += fmt::format("<circle cx=\"{:g}\" cy=\"{:g}\" r=\"2.5\" fill=\"white\"/>\n", x + 18.5, y);
     body_ += fmt::format("<path d=\"M{:g} {:g} h11\" stroke-width=\"3\"/>\n", x + 9.5, y - 6);
   }
+  // A diode pointing left, its cathode bar at (x, y), the anode side 12 px to the right.
+  void DiodeLeft(double x, double y) {
+    body_ += fmt::format("<path d=\"M{0:g} {1:g} l12 -7 l0 14 z\" fill=\"white\"/>\n", x, y);
+    body_ += fmt::format("<line x1=\"{0:g}\" y1=\"{1:g}\" x2=\"{0:g}\" y2=\"{2:g}\" stroke-width=\"1.5\"/>\n", x, y - 7, y + 7);
+  }
   void Box(double x, double y, double w, double h) {
     body_ += fmt::format("<rect x=\"{:g}\" y=\"{:g}\" width=\"{:g}\" height=\"{:g}\" fill=\"#fafafa\"/>\n", x, y, w, h);
   }
@@ -411,9 +416,7 @@ void DrawStandstill(Canvas& c, const Board& b, double y0) {
     const double y = y0 + 30 + 45.0 * i++;
     c.Label(x, y, d->pins[0].net, false);
     c.Wire(x, y, x + 50, y);
-    c.Raw(fmt::format("<path d=\"M{0:g} {1:g} l12 -7 l0 14 z\" fill=\"white\"/>\n", x + 50, y));  // points left
-    c.Raw(fmt::format("<line x1=\"{0:g}\" y1=\"{1:g}\" x2=\"{0:g}\" y2=\"{2:g}\" stroke-width=\"1.5\"/>\n", x + 50, y - 7,
-                      y + 7));
+    c.DiodeLeft(x + 50, y);
     c.Wire(x + 62, y, bus, y);
     c.Dot(bus, y);
     c.Text(x + 56, y - 12, ref, 10, "middle", true);
@@ -448,9 +451,7 @@ void DrawStandstill(Canvas& c, const Board& b, double y0) {
     const double dx = bus + 170, y = y0 + 75, node = dx + 110;
     c.Label(dx, y, d5->pins[0].net, false);
     c.Wire(dx, y, dx + 50, y);
-    c.Raw(fmt::format("<path d=\"M{0:g} {1:g} l12 -7 l0 14 z\" fill=\"white\"/>\n", dx + 50, y));
-    c.Raw(fmt::format("<line x1=\"{0:g}\" y1=\"{1:g}\" x2=\"{0:g}\" y2=\"{2:g}\" stroke-width=\"1.5\"/>\n", dx + 50, y - 7,
-                      y + 7));
+    c.DiodeLeft(dx + 50, y);
     c.Wire(dx + 62, y, node + 40, y);
     c.Dot(node, y);
     c.Text(dx + 56, y - 12, "D5", 10, "middle", true);
