@@ -91,6 +91,7 @@ add_library(tachopll_core STATIC
   src/design/evaluator.cpp
   src/design/requirements.cpp
   src/design/variation.cpp
+  src/design/method_choice.cpp
   src/design/monte_carlo.cpp
   src/design/linearised_build_model.cpp
   src/design/sig_front_end.cpp
@@ -126,6 +127,7 @@ add_library(tachopll_core STATIC
   src/report/design_json.cpp
   src/report/bom_csv.cpp
   src/report/kicad_netlist.cpp
+  src/report/method_table_output.cpp
   src/report/kicad_schematic.cpp
   src/report/schematic_svg.cpp
   src/report/feasibility_map_svg.cpp

@@ -38,10 +38,19 @@ FlagDoc SeedFlag(const std::string& description) {
   return {FlagSpec::Integer("--seed", 0, (std::uint64_t{1} << 63) - 1), "N", description};
 }
 
-Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips, const std::string& command) {
+Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips, const std::string& command,
+                        DesignResult* validated) {
   const nlohmann::json doc = ParseJsonText(ReadInputFile(path, 64u << 20, "spec or design JSON file"), path);
+  // A validated result (compare's method table counts each front end's board) takes the design
+  // pipeline's validation with one Monte Carlo build; the figures compared are compare's own runs.
+  DesignOptions full;
+  full.monte_carlo_builds = 1;
   if (IsDesignDocument(doc)) {
     LoadedDesign d = LoadDesignDocument(doc, path, chips);
+    if (validated != nullptr) {
+      CheckWorkBudget(d.spec, EstimateDesignWork(d.spec, full), full.threads, path, command);
+      *validated = EvaluateDesign(d.spec, path, chips, d.design, full);
+    }
     return {d.spec, d.design, false, {}};
   }
   const CheckReport report = CheckSpec(ParseSpecDocument(doc, path), path, chips);
@@ -51,6 +60,13 @@ Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips, const
       if (f.severity == Severity::kInfeasible) problems.push_back({"", "infeasible: " + f.message, "", ""});
     }
     throw InputError(path, problems);
+  }
+  if (validated != nullptr) {
+    CheckWorkBudget(report.spec, EstimateDesignWork(report.spec, full), full.threads, path, command);
+    *validated = RunDesign(report.spec, path, chips, full);
+    if (validated->feasible) {
+      return {validated->check.spec, validated->chosen.snapped, true, validated->front_ends};
+    }
   }
   DesignOptions options;
   options.monte_carlo_builds = 0;

@@ -42,7 +42,10 @@ struct Loaded {
   bool from_spec{false};
   std::vector<FrontEndOption> front_ends;  ///< from a spec: every front end the designer tried
 };
-Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips, const std::string& command);
+/// Reads a spec (designs it) or a design.json. With `validated`, the design is also validated
+/// as `design` validates it (one Monte Carlo build) and the whole result stored there.
+Loaded LoadSpecOrDesign(const std::string& path, const ChipLibrary& chips, const std::string& command,
+                        DesignResult* validated = nullptr);
 
 ExitStatus RunCheck(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 ExitStatus RunDesignCommand(const std::vector<std::string>& args, std::ostream& out);

@@ -40,7 +40,7 @@ constexpr const char* kUsage =
     "                           transient simulation of a design (a spec is designed first)\n"
     "  compare SPEC_OR_DESIGN [--holes 38,128,...] [--window S] [--json] [--seed N]\n"
     "                           the reference paper's experiment: the PLL against the M, T, M/T\n"
-    "                           methods and a tracking PLL at each hole count\n"
+    "                           methods and a tracking PLL at each hole count; which to build\n"
     "  verify DESIGN.json... [--json]\n"
     "                           re-simulate committed designs with the current models (robot CI)\n"
     "\n"

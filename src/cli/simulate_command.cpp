@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "cli/command_support.hpp"
+#include "report/method_table_output.hpp"
 #include "design/work_budget.hpp"
 #include "report/file_output.hpp"
 #include "report/sim_output.hpp"
@@ -93,8 +94,10 @@ std::string SimulateUsage() {
 std::string CompareUsage() {
   return Usage("tachopll compare SPEC_OR_DESIGN [--holes 38,128,512,1024,2048,4096] [--window S] [--json] [--seed N]",
                "The reference paper's experiment: the PLL with the spec's encoder against the M method (and\n"
-               "the T and M/T methods and a firmware tracking PLL) with encoders of each hole count, on the\n"
-               "same motion, for the square, triangle and chirp profiles.",
+               "the T method timing the full cycle and the last interval, M/T and a firmware tracking PLL)\n"
+               "with encoders of each hole count (the spec's own always included), on the same motion and\n"
+               "disc errors, for the square, triangle and chirp profiles; then the table of every method on\n"
+               "the robot's disc with its parts, and which to build and why.",
                CompareFlags(), "0 done, 2 bad input, 3 internal error");
 }
 
@@ -132,8 +135,28 @@ ExitStatus RunCompare(const std::vector<std::string>& args, std::ostream& out) {
   if (flags.Has("--window")) options.m_window_s = flags.reals.at("--window");
   options.baseline_holes = flags.Has("--holes") ? flags.lists.at("--holes") : std::vector<int>{38, 128, 512, 1024, 2048, 4096};
   const std::uint64_t seed = flags.Has("--seed") ? flags.integers.at("--seed") : 1;
-  const Loaded loaded = LoadSpecOrDesign(path, ChipLibrary::Builtin(), "compare");
+  DesignResult validated;
+  const Loaded loaded = LoadSpecOrDesign(path, ChipLibrary::Builtin(), "compare", &validated);
   const std::vector<Profile> profiles = StandardProfiles(loaded.spec, ComputeFrequencyWindow(loaded.spec));
+  // The robot's own disc always runs: the method table chooses on it. The default hole counts
+  // that a fast encoder would make too large a run are left out (and said); given ones are not.
+  std::vector<int>& holes = options.baseline_holes;
+  if (std::find(holes.begin(), holes.end(), loaded.spec.encoder.holes) == holes.end()) {
+    holes.insert(holes.begin(), loaded.spec.encoder.holes);
+  }
+  std::vector<int> skipped;
+  if (!flags.Has("--holes")) {
+    std::erase_if(holes, [&](int n) {
+      if (n == loaded.spec.encoder.holes) return false;
+      try {
+        for (const Profile& p : profiles) CheckRunSize(loaded.spec, p, n);
+        return false;
+      } catch (const RunTooLarge&) {
+        skipped.push_back(n);
+        return true;
+      }
+    });
+  }
   CheckWorkBudget(loaded.spec,
                   EstimateRuns(loaded.spec, profiles) + EstimateBaselineWork(loaded.spec, profiles, options.baseline_holes),
                   1, path, "compare");
@@ -158,10 +181,21 @@ ExitStatus RunCompare(const std::vector<std::string>& args, std::ostream& out) {
       runs[i].other_plls.push_back(std::move(m));
     }
   }
+  // The method table on the robot's own disc and the finest encoder, with each front end's board.
+  std::map<std::string, int> parts, ics;
+  CountFrontEndBoards(validated, parts, ics);
+  const MethodTable methods = BuildMethodTable(loaded.spec, runs, parts, ics, options.timer_clock_hz);
   if (flags.Has("--json")) {
-    out << DumpJson(CompareJson(runs)) << "\n";
+    nlohmann::json j = CompareJson(runs);
+    j["methods"] = MethodTableJson(methods);
+    out << DumpJson(j) << "\n";
   } else {
-    out << FormatCompare(loaded.spec, loaded.design, runs);
+    out << FormatCompare(loaded.spec, loaded.design, runs) << FormatMethodTable(methods, loaded.spec.encoder.holes);
+    if (!skipped.empty()) {
+      out << fmt::format("  (default hole counts left out, their runs too large for this encoder's speed: {}; "
+                         "give --holes to choose)\n",
+                         fmt::join(skipped, ", "));
+    }
   }
   return ExitStatus::kSuccess;
 }

@@ -156,7 +156,10 @@ DesignResult EvaluateDesign(const Spec& spec, const std::string& source, const C
   r.hand = r.chosen;
   r.candidates = {r.chosen};
   r.components = d.Components(spec);
-  if (options.validate) Finish(c, options, r);
+  if (options.validate) {
+    Finish(c, options, r);
+    r.methods = MethodTableFor(r);
+  }
   return r;
 }
 
@@ -258,6 +261,7 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
     DesignResult r = RunDesignFor(one, source, chips, options);
     r.front_ends = {OptionOf(r)};
     r.front_ends.front().chosen = true;
+    if (options.validate && r.feasible) r.methods = MethodTableFor(r);
     return r;
   }
   // Each front end designed on its own SIG (its window, VCO and loop), scored on the same
@@ -291,7 +295,10 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
     r.front_ends.push_back(i == best ? OptionOf(r) : OptionOf(found[i]));
     r.front_ends.back().chosen = i == best;
   }
-  if (options.validate && r.feasible) FinishFound(options, r);
+  if (options.validate && r.feasible) {
+    FinishFound(options, r);
+    r.methods = MethodTableFor(r);
+  }
   r.times.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -7,6 +7,7 @@
 #include "design/calibration.hpp"
 #include "design/candidate.hpp"
 #include "design/disc_sensitivity.hpp"
+#include "design/method_choice.hpp"
 #include "design/monte_carlo.hpp"
 #include "design/netlist_stimulus.hpp"
 #include "design/spec_check.hpp"
@@ -76,6 +77,9 @@ struct DesignResult {
   /// The front ends compared (one row, the spec's, unless pll.front_end is "auto"); the check's
   /// spec carries the chosen one.
   std::vector<FrontEndOption> front_ends;
+  /// Every PLL front end and microcontroller method on the paper's profiles, and which to build
+  /// (validated designs only).
+  MethodTable methods;
 };
 
 /// The front ends a spec lets the designer try: the one it names; with "auto" 1×, 2× (unless

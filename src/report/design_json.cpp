@@ -1,5 +1,7 @@
 #include "report/design_json.hpp"
 
+#include "report/method_table_output.hpp"
+
 #include "sim/encoder.hpp"
 
 #include <algorithm>
@@ -282,6 +284,7 @@ json DesignJson(const DesignResult& r, const json& spec_json) {
   j["tolerance"] = ToleranceJson(r.tolerance);
   j["fidelity"] = FidelityJson(r);
   j["front_ends"] = FrontEndsJson(r);
+  j["methods"] = MethodTableJson(r.methods);
   j["disc_sensitivity"] = DiscJson(r.disc);
   {
     const BringUpBands& b = r.bring_up;

@@ -35,6 +35,10 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
                          : "every build exact");
   if (r.standstill.present && r.standstill.meets) out += "  standstill (MOVING on J3): " + r.standstill.message + "\n";
   if (r.direction.present && r.direction.meets) out += "  direction (DIR on J3): " + r.direction.message + "\n";
+  if (!r.methods.recommended.empty()) {
+    out += fmt::format("  method: {} is the one to build{} (report: \"Which method to build\")\n", r.methods.recommended,
+                       r.methods.capture_wins ? ", not this board: a microcontroller capture wins for this spec" : "");
+  }
   for (const Finding& f : r.findings) out += "  " + ReasonText(f) + "\n";
   out += fmt::format("wrote {}/design.json, report.md, report.html, bom.csv, netlist.cir and the plots\n", out_dir);
   return out;

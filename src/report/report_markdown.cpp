@@ -1,5 +1,7 @@
 #include "report/report_markdown.hpp"
 
+#include "report/method_table_output.hpp"
+
 #include "design/sig_front_end.hpp"
 
 #include <fmt/format.h>
@@ -314,7 +316,8 @@ std::string AlternativesSection(const DesignResult& r) {
 std::string ReportMarkdown(const DesignResult& r) {
   std::string md = Header(r) + SpecSection(r.check.spec) + WindowSection(r);
   if (!r.feasible) return md + RemediesSection(r);
-  return md + CircuitSection(r) + FrontEndSection(r) + OperatingPointSection(r) + ValidationSection(r) + LowSpeedSection(r) + StandstillSection(r) +
+  return md + CircuitSection(r) + FrontEndSection(r) + OperatingPointSection(r) + ValidationSection(r) +
+         MethodTableMarkdown(r.methods, r.check.spec.encoder.holes) + LowSpeedSection(r) + StandstillSection(r) +
          TemperatureSection(r) + ToleranceSection(r) + DiscSection(r) + CalibrationSection(r) + BoardSection(r) + AlternativesSection(r);
 }
 

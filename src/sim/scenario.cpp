@@ -46,6 +46,7 @@ void AddBaselines(const Experiment& experiment, const PreparedProfile& q, int ho
   };
   add("M", MMethod(edges, r.t, cpm, window));
   add("T", TMethod(edges, r.t, cpm, options.timer_clock_hz));
+  add("T-last", TMethodLastInterval(edges, r.t, cpm, options.timer_clock_hz));
   add("MT", MtMethod(edges, r.t, cpm, options.timer_clock_hz));
   add("tracking-PLL", TrackingPll(edges, r.t, cpm, bw, q.profile.Speed(Second(0.0)).value()));
 }

@@ -21,7 +21,7 @@ struct ScenarioOptions {
 
 /// One estimator's result on one profile.
 struct MethodResult {
-  std::string method;  ///< "PLL", "M", "T", "MT", "tracking-PLL"
+  std::string method;  ///< "PLL", "M", "T" (full cycle), "T-last" (last interval), "MT", "tracking-PLL"
   int holes{0};
   std::string front_end;  ///< PLL rows: "1x", "2x", "4x" (the SIG front end)
   bool chosen{false};     ///< PLL rows: the front end the design picked

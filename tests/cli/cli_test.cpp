@@ -1,5 +1,6 @@
 // End-to-end tests of the tachopll binary: exit codes, messages, JSON output.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -157,6 +158,96 @@ TEST_CASE("Usage: help, version, unknown commands and options") {
   CHECK(Run("check").exit_code == 2);
   CHECK(Run("check designs/pioneer-2dx.json --jsn").exit_code == 2);
   CHECK_THAT(Run("check designs/pioneer-2dx.json --jsn").err, Catch::Contains("--jsn"));
+}
+
+}  // namespace tachopll
+
+namespace tachopll {
+
+TEST_CASE("compare --json: the robot's own disc always runs, T both ways, and the method table says what to build") {
+  // The committed hobby-kit design (20 holes) with --holes 128 only: its own 20 holes are added.
+  const RunResult r = Run("compare reports/hobby-2wd-20slot/design.json --holes 128 --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  int own = 0, fine = 0, last = 0;
+  for (const auto& row : j.at("rows")) {
+    own += row.at("holes") == 20 && row.at("method") == "T";
+    fine += row.at("holes") == 128 && row.at("method") == "M";
+    last += row.at("method") == "T-last";
+  }
+  CHECK(own == 3);  // square, triangle, chirp
+  CHECK(fine == 3);
+  CHECK(last == 6);
+  const nlohmann::json& m = j.at("methods");
+  CHECK(m.at("profiles") == nlohmann::json({"square", "triangle", "chirp"}));
+  const nlohmann::json& first = m.at("rows").at(0);
+  CHECK(first.at("method") == "PLL");
+  CHECK(first.at("chosen") == true);
+  CHECK(first.at("parts").get<int>() > 20);  // the whole board, counted from BuildBoard
+  bool capture = false;
+  for (const auto& row : m.at("rows")) {
+    if (row.at("method") == "T" && row.at("holes") == 20) {
+      capture = true;
+      CHECK(row.at("same_disc") == true);
+      CHECK(row.at("parts") == 3);
+    }
+    if (row.at("holes") == 128) CHECK(row.at("same_disc") == false);
+  }
+  CHECK(capture);
+  CHECK_FALSE(m.at("recommended").get<std::string>().empty());
+  CHECK_FALSE(m.at("reason").get<std::string>().empty());
+}
+
+}  // namespace tachopll
+
+namespace tachopll {
+namespace {
+
+// compare --json's mean relative error of one row on one profile (NaN when absent).
+double RelError(const nlohmann::json& j, const std::string& profile, const std::string& method, int holes,
+                const std::string& front_end = "") {
+  for (const auto& row : j.at("rows")) {
+    if (row.at("profile") != profile || row.at("method") != method || row.at("holes") != holes) continue;
+    if (method == "PLL" && row.at("front_end") != front_end) continue;
+    return row.at("mean_relative_error").get<double>();
+  }
+  return NAN;
+}
+
+}  // namespace
+
+TEST_CASE("Issue 14 targets on a perfect two-channel Pioneer disc: 2x beats M-4096 on square and triangle, 4x beats M-4096 and T on all three") {
+  const RunResult r = Run("compare tests/data/targets/pioneer-perfect-2ch.json --holes 4096 --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* p : {"square", "triangle", "chirp"}) {
+    INFO(p);
+    const double x4 = RelError(j, p, "PLL", 38, "4x"), x2 = RelError(j, p, "PLL", 38, "2x");
+    const double m4096 = RelError(j, p, "M", 4096);
+    CHECK(x4 < m4096);
+    CHECK(x4 < RelError(j, p, "T", 38));
+    CHECK(x4 < RelError(j, p, "T-last", 38));
+    if (std::string(p) != "chirp") CHECK(x2 < m4096);
+  }
+  CHECK(j.at("methods").at("recommended") == "PLL 4x");
+}
+
+TEST_CASE("Issue 14 target on a 45 % duty Pioneer disc: the chosen front end scores no worse than 1x, and T by the last interval collapses") {
+  const RunResult r = Run("compare tests/data/targets/pioneer-duty45.json --holes 4096 --json");
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  double chosen = NAN, one = NAN, last = NAN, full = NAN;
+  for (const auto& row : j.at("methods").at("rows")) {
+    if (row.at("holes") != 38) continue;
+    if (row.at("method") == "PLL" && row.at("chosen") == true) chosen = row.at("score").get<double>();
+    if (row.at("method") == "PLL" && row.at("front_end") == "1x") one = row.at("score").get<double>();
+    if (row.at("method") == "T-last") last = row.at("score").get<double>();
+    if (row.at("method") == "T") full = row.at("score").get<double>();
+  }
+  CHECK(chosen <= one);
+  // 1/(2·0.45) and 1/(2·0.55): alternate readings +11 % and −9 %, about 10 % on average.
+  CHECK(last == Approx(0.10).margin(0.01));
+  CHECK(full < 0.02);
 }
 
 }  // namespace tachopll

@@ -59,6 +59,50 @@ TEST_CASE("T method caps the estimate when the edges stop") {
   CHECK(t.back() < 0.021);
 }
 
+TEST_CASE("T method on a 45 % duty disc: full cycle exact, last interval off by 1/(2D) and 1/(2(1-D)) — by hand") {
+  // 100 Hz at cpm = 100: 1 m/s. Holes open for 4.5 ms of each 10 ms cycle (duty 0.45).
+  // Full cycle: rising to rising (or falling to falling) is 10 ms, v = 1/(0.01·100) = 1 m/s.
+  // Last interval: at a falling edge the interval since the rising edge is 4.5 ms, v =
+  // 1/(2·0.0045·100) = 1.1111 m/s (for 4.5 ms; then the cap lowers it, no edge having come);
+  // at a rising edge it is the 5.5 ms since the falling edge, v = 1/(2·0.0055·100) = 0.90909 m/s.
+  const double cpm = 100.0, f = 100.0, duty = 0.45;
+  std::vector<EncoderEdge> edges;
+  for (int k = -5; k < 200; ++k) {
+    edges.push_back({0.0003 + k / f, true});
+    edges.push_back({0.0003 + (k + duty) / f, false});
+  }
+  const std::vector<double> t = Times(0.001, 1000);
+  const auto full = TMethod(edges, t, cpm, 1e6);
+  const auto last = TMethodLastInterval(edges, t, cpm, 1e6);
+  int high = 0, low = 0;
+  for (size_t i = 10; i < t.size(); ++i) {
+    CHECK(full[i] == Approx(1.0).epsilon(2e-4));
+    // Which edge came last decides the reading.
+    const double phase = std::fmod(t[i] - 0.0003 + 1.0, 1 / f) * f;
+    if (phase >= 0.001 && phase < duty - 0.001) {
+      CHECK(last[i] == Approx(1.0 / (2 * 0.0055 * cpm)).epsilon(3e-4));
+      ++low;
+    } else if (phase >= duty + 0.001 && phase < 2 * duty - 0.001) {
+      CHECK(last[i] == Approx(1.0 / (2 * 0.0045 * cpm)).epsilon(3e-4));
+      ++high;
+    } else if (phase >= 2 * duty + 0.001 && phase < 0.999) {
+      // Capped: 1/(2·elapsed·cpm), below the 4.5 ms reading.
+      CHECK(last[i] < 1.0 / (2 * 0.0045 * cpm));
+    }
+  }
+  CHECK(high > 300);
+  CHECK(low > 300);
+}
+
+TEST_CASE("T method, last interval, caps the estimate when the edges stop") {
+  const double cpm = 100.0;
+  const auto edges = Train(100.0, -1, 0.5, 0.0003);
+  const auto t = TMethodLastInterval(edges, Times(0.01, 200), cpm, 1e6);
+  CHECK(t[20] == Approx(1.0).epsilon(1e-3));
+  // 1.49 s after the last edge: v ≤ 1/(2·1.49·cpm) = 0.00336 m/s.
+  CHECK(t.back() < 0.0034);
+}
+
 TEST_CASE("Tracking PLL converges to the speed with zero steady-state error") {
   const double cpm = 65.382;
   const auto edges = Train(65.382 * 0.8, -1, 5, 0.0);

@@ -34,12 +34,14 @@ TEST_CASE("Baselines run on encoders of other hole counts over the same motion")
   o.pll = false;
   const Experiment e(s, {NamedProfile(ProfileId::kSquare, s, ComputeFrequencyWindow(s))}, 1);
   const ScenarioResult r = RunScenario(e, 0, BuildCircuit(s, d), o);
-  REQUIRE(r.baselines.size() == 8);
+  // M, T (full cycle), T-last, M/T, tracking PLL per hole count.
+  REQUIRE(r.baselines.size() == 10);
   // More holes, less M-method error (velocity.md §6: resolution C/(N·T_s)).
   const Metrics& m38 = r.baselines[0].metrics;
-  const Metrics& m4096 = r.baselines[4].metrics;
+  const Metrics& m4096 = r.baselines[5].metrics;
   CHECK(r.baselines[0].method == "M");
-  CHECK(r.baselines[4].method == "M");
+  CHECK(r.baselines[2].method == "T-last");
+  CHECK(r.baselines[5].method == "M");
   CHECK(m4096.mean_relative_error < m38.mean_relative_error / 20);
 }
 

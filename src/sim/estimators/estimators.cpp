@@ -54,6 +54,30 @@ std::vector<double> TMethod(const std::vector<EncoderEdge>& edges, const std::ve
   return out;
 }
 
+std::vector<double> TMethodLastInterval(const std::vector<EncoderEdge>& edges,
+                                        const std::vector<double>& times, double cpm,
+                                        double clock_hz) {
+  std::vector<double> out;
+  out.reserve(times.size());
+  size_t i = 0;
+  double last_edge = NAN, interval = NAN;
+  for (double t : times) {
+    for (; i < edges.size() && edges[i].t <= t; ++i) {
+      const double stamp = Tick(edges[i].t, clock_hz);
+      // Two edges in one tick give no interval: keep the previous one (a capture unit sees one).
+      if (!std::isnan(last_edge) && stamp > last_edge) interval = stamp - last_edge;
+      last_edge = stamp;
+    }
+    double v = std::isnan(interval) ? 0.0 : 1.0 / (2.0 * interval * cpm);
+    if (!std::isnan(last_edge) && !std::isnan(interval)) {
+      const double elapsed = Tick(t, clock_hz) - last_edge;
+      if (elapsed > interval) v = std::min(v, 1.0 / (2.0 * elapsed * cpm));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 std::vector<double> MtMethod(const std::vector<EncoderEdge>& edges,
                              const std::vector<double>& times, double cpm, double clock_hz) {
   std::vector<double> out;
