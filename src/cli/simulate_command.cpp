@@ -184,7 +184,7 @@ ExitStatus RunCompare(const std::vector<std::string>& args, std::ostream& out) {
   // The method table on the robot's own disc and the finest encoder, with each front end's board.
   std::map<std::string, int> parts, ics;
   CountFrontEndBoards(validated, parts, ics);
-  const MethodTable methods = BuildMethodTable(loaded.spec, runs, parts, ics, options.timer_clock_hz);
+  const MethodTable methods = BuildMethodTable(loaded.spec, runs, parts, ics, options.timer_clock_hz, seed);
   if (flags.Has("--json")) {
     nlohmann::json j = CompareJson(runs);
     j["methods"] = MethodTableJson(methods);

@@ -158,7 +158,7 @@ DesignResult EvaluateDesign(const Spec& spec, const std::string& source, const C
   r.components = d.Components(spec);
   if (options.validate) {
     Finish(c, options, r);
-    r.methods = MethodTableFor(r);
+    r.methods = MethodTableFor(r, options.seed);
   }
   return r;
 }
@@ -261,7 +261,7 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
     DesignResult r = RunDesignFor(one, source, chips, options);
     r.front_ends = {OptionOf(r)};
     r.front_ends.front().chosen = true;
-    if (options.validate && r.feasible) r.methods = MethodTableFor(r);
+    if (options.validate && r.feasible) r.methods = MethodTableFor(r, options.seed);
     return r;
   }
   // Each front end designed on its own SIG (its window, VCO and loop), scored on the same
@@ -297,7 +297,7 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
   }
   if (options.validate && r.feasible) {
     FinishFound(options, r);
-    r.methods = MethodTableFor(r);
+    r.methods = MethodTableFor(r, options.seed);
   }
   r.times.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -36,7 +36,6 @@ DirectionCheck CheckDirection(const Spec& spec, const CircuitDesign& design, con
     if ((host > 0) != (u > 0)) {
       d.wrong_sign_s += ts;
     } else {
-      if (std::abs(host) - std::abs(u) > d.peak_excess_m_s) d.peak_at_s = q.t[k];
       d.peak_excess_m_s = std::max(d.peak_excess_m_s, std::abs(host) - std::abs(u));
     }
   }

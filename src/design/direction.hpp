@@ -23,7 +23,6 @@ struct DirectionCheck {
   double wrong_sign_s{0.0};
   /// The largest |reading| − |u| with the right sign while MOVING (m/s; ≤ kPeakExcessLimitMps).
   double peak_excess_m_s{0.0};
-  double peak_at_s{0.0};          ///< where it is
   double rmse_signed_m_s{0.0};    ///< the host's signed reading (zeros while MOVING is low) against u
   double rmse_unsigned_m_s{0.0};  ///< the same without DIR (the magnitude alone, gated)
   bool meets{false};

@@ -48,8 +48,10 @@ std::string MethodLabel(const MethodRow& row) {
 
 MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>& runs,
                              const std::map<std::string, int>& pll_parts,
-                             const std::map<std::string, int>& pll_ics, double timer_clock_hz) {
+                             const std::map<std::string, int>& pll_ics, double timer_clock_hz,
+                             std::uint64_t seed) {
   MethodTable t;
+  t.seed = seed;
   for (const ScenarioResult& run : runs) t.profiles.push_back(run.profile);
   const size_t n = runs.size();
   for (size_t i = 0; i < n; ++i) {
@@ -90,7 +92,7 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
       r.parts = p == pll_parts.end() ? 0 : p->second;
       r.ics = c == pll_ics.end() ? 0 : c->second;
       r.cost_class = "analog board";
-      r.needs = "an ADC channel, a logic input for MOVING";
+      r.needs = "an ADC channel, a logic input for MOVING, an edge input below the lowest speed";
       continue;
     }
     r.parts = kCaptureParts;
@@ -119,11 +121,14 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
     return rank(a) < rank(b);
   });
 
-  // The choice, on the robot's own disc only (a finer encoder is another robot).
+  // The choice, on the robot's own disc only (a finer encoder is another robot). The last-interval
+  // T method is shown but never recommended: it reads the duty as ½, so its error grows by about
+  // 1 % per 1 % of duty error, and a slot sensor's duty moves with the LED, the gap and the
+  // temperature; it wins only on a disc whose stated duty is exact.
   const MethodRow* pll = nullptr;
   const MethodRow* capture = nullptr;
   for (const MethodRow& r : t.rows) {
-    if (!r.same_disc || std::isnan(r.score)) continue;
+    if (!r.same_disc || std::isnan(r.score) || r.method == "T-last") continue;
     if (r.method == "PLL" && r.locked && (pll == nullptr || r.score < pll->score)) pll = &r;
     if (r.method != "PLL" && (capture == nullptr || r.score < capture->score)) capture = &r;
   }
@@ -132,59 +137,54 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
     return t;
   }
   const std::string profiles = fmt::format("{}", fmt::join(t.profiles, " / "));
+  // What every recommendation must say: below the lowest speed, at a stop and for the distance
+  // travelled the host reads the encoder's edges whichever method it builds.
+  const std::string edges_anyway =
+      " Either way the host counts the encoder's edges for odometry and below the lowest speed (MOVING "
+      "low); a microcontroller method also gives zero speed and, with two channels, the direction from "
+      "the same input.";
+  const std::string kind = capture != nullptr && IsCapture(*capture) ? "capture" : "method";
   if (pll == nullptr || (capture != nullptr && capture->score <= (1.0 + kPllMustWinBy) * pll->score)) {
     t.recommended = MethodLabel(*capture);
     t.capture_wins = true;
     const double vs = pll == nullptr ? NAN : capture->score / pll->score - 1.0;
     t.reason = pll == nullptr
-                   ? fmt::format("no PLL held lock on the {} profiles; the microcontroller method {} does",
+                   ? fmt::format("No PLL held lock on the {} profiles; the microcontroller method {} does.",
                                  profiles, t.recommended)
                    : fmt::format(
-                         "A microcontroller capture wins for this spec: {} on the same {}-hole disc reads the {} "
-                         "profiles with a mean relative error of {:.3f} % against {:.3f} % for the {} "
-                         "({}), with {} parts instead of {} and no ADC channel. The PLL board is worth "
-                         "building only where no {} input is free.",
-                         t.recommended, spec.encoder.holes, profiles, 100 * capture->score, 100 * pll->score,
-                         MethodLabel(*pll),
-                         vs <= 0 ? fmt::format("{:.0f} % better", -100 * vs)
-                                 : fmt::format("within {:.0f} %, inside the {:.0f} % the board must win by", 100 * vs,
-                                               100 * kPllMustWinBy),
-                         capture->parts, pll->parts, capture->method == "M" ? "counter" : "capture");
-    if (capture->method == "T-last") {
-      // The last interval takes the duty as stated: say what it rests on and the robust runner-up.
-      const MethodRow* full = nullptr;
-      for (const MethodRow& r : t.rows) {
-        if (r.same_disc && r.method == "T") full = &r;
-      }
-      t.reason += fmt::format(" It takes the disc's duty as exactly {:g}: a disc off by 5 % (45 %) puts about ±10 % "
-                              "on alternate readings, so measure the duty on the robot first{}.",
-                              spec.encoder.duty_cycle,
-                              full == nullptr ? ""
-                                              : fmt::format(", or time the full cycle (T, full cycle: {:.3f} %, the "
-                                                            "duty cancels)",
-                                                            100 * full->score));
-    }
+                         "Before building this board: a microcontroller {} wins for this spec. {} on the same "
+                         "{}-hole disc reads the {} profiles with a mean relative error of {:.3f} % against "
+                         "{:.3f} % for the {} ({}), with {} parts instead of {} and no ADC channel.",
+                         kind, t.recommended, spec.encoder.holes, profiles, 100 * capture->score,
+                         100 * pll->score, MethodLabel(*pll),
+                         vs <= 0 ? fmt::format("{:.0f} % lower", -100 * vs)
+                                 : fmt::format("{:.0f} % higher, inside the {:.0f} % the board must win by: a tie "
+                                               "that the cheaper method takes",
+                                               100 * vs, 100 * kPllMustWinBy),
+                         capture->parts, pll->parts);
     if (IsCapture(*capture) && fast_edges) {
       t.reason += fmt::format(" At the top speed the disc gives {:.3g} k edges/s: use a DMA capture or a "
                               "hardware period counter, not an interrupt per edge.",
                               t.edge_rate_hz / 1e3);
     }
+    t.reason += edges_anyway;
     return t;
   }
   t.recommended = MethodLabel(*pll);
-  const double gain = capture == nullptr ? NAN : 1.0 - pll->score / capture->score;
+  const double worse = capture == nullptr ? NAN : capture->score / pll->score - 1.0;
   t.reason = capture == nullptr
-                 ? fmt::format("build the {}: no microcontroller method ran on this disc", t.recommended)
+                 ? fmt::format("Build the {}: no microcontroller method ran on this disc.", t.recommended)
                  : fmt::format(
                        "Build the {}: on the same {}-hole disc it reads the {} profiles with a mean relative "
-                       "error of {:.3f} %, {:.0f} % below the best microcontroller method, {} ({:.3f} %), "
+                       "error of {:.3f} %; the best microcontroller method, {}, is {:.0f} % higher ({:.3f} %), "
                        "more than the {:.0f} % the board must win by for its {} parts and an ADC channel.",
-                       t.recommended, spec.encoder.holes, profiles, 100 * pll->score, 100 * gain,
-                       MethodLabel(*capture), 100 * capture->score, 100 * kPllMustWinBy, pll->parts);
+                       t.recommended, spec.encoder.holes, profiles, 100 * pll->score, MethodLabel(*capture),
+                       100 * worse, 100 * capture->score, 100 * kPllMustWinBy, pll->parts);
   if (capture != nullptr && IsCapture(*capture) && fast_edges) {
     t.reason += fmt::format(" The capture would also take {:.3g} k edges/s at the top speed (a DMA capture).",
                             t.edge_rate_hz / 1e3);
   }
+  t.reason += edges_anyway;
   return t;
 }
 
@@ -210,7 +210,7 @@ void CountFrontEndBoards(const DesignResult& r, std::map<std::string, int>& part
   }
 }
 
-MethodTable MethodTableFor(const DesignResult& r) {
+MethodTable MethodTableFor(const DesignResult& r, std::uint64_t seed) {
   std::map<std::string, int> parts, ics;
   CountFrontEndBoards(r, parts, ics);
   std::vector<ScenarioResult> runs = r.validation.runs;
@@ -231,7 +231,7 @@ MethodTable MethodTableFor(const DesignResult& r) {
       }
     }
   }
-  return BuildMethodTable(r.check.spec, runs, parts, ics, ScenarioOptions{}.timer_clock_hz);
+  return BuildMethodTable(r.check.spec, runs, parts, ics, ScenarioOptions{}.timer_clock_hz, seed);
 }
 
 }  // namespace tachopll

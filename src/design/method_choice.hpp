@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -39,11 +40,14 @@ struct MethodTable {
   bool capture_wins{false};           ///< a microcontroller method is the one to build
   double edge_rate_hz{0.0};           ///< both edges of A at the top speed: 2·f_emax (the capture's interrupts)
   std::string reason;                 ///< why, in a sentence or three
+  std::uint64_t seed{0};              ///< the disc's error draw the runs used
 };
 
 /// The margin by which the PLL must beat the best microcontroller method on the same disc
-/// before the board is worth its parts: 10 % of the capture's error (the difference between two
-/// disc draws, compare's seed 1 against the design's 42, is a few per cent: velocity.md §6).
+/// before the board is worth its parts, its calibration and an ADC channel: the capture's score
+/// must exceed (1 + this) × the PLL's (tachopll's choice). The figures move with the draw of the
+/// disc's errors (the hobby kit's T method: 1.05 … 1.23 % over seeds 1, 2, 3, 42), so a verdict
+/// near the margin is a tie either way.
 inline constexpr double kPllMustWinBy = 0.10;
 
 /// Edges per second above which a capture interrupt per edge stops being free on a small
@@ -51,17 +55,20 @@ inline constexpr double kPllMustWinBy = 0.10;
 /// DMA capture or a hardware period counter is needed.
 inline constexpr double kCaptureInterruptLimitHz = 5e4;
 
+/// The recommendation: the best method on the robot's own disc by score, the last-interval T
+/// method excepted (shown, never recommended: it rests on the duty being exactly ½).
 /// Builds the table from the paper's runs (each with the built PLL in pll_method, the other
 /// front ends in other_plls and the baselines), `pll_parts` and `pll_ics` keyed by front end
 /// ("2x"), and the spec (the disc's hole count, the top encoder frequency, the timer clock).
 MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>& runs,
                              const std::map<std::string, int>& pll_parts,
-                             const std::map<std::string, int>& pll_ics, double timer_clock_hz);
+                             const std::map<std::string, int>& pll_ics, double timer_clock_hz,
+                             std::uint64_t seed);
 
 /// The table of a validated design: the paper runs of its validation, the other front ends from
 /// their design-profile scores (the same profiles, disc and seed), each front end's board counted
 /// by BuildBoard.
-MethodTable MethodTableFor(const DesignResult& r);
+MethodTable MethodTableFor(const DesignResult& r, std::uint64_t seed);
 
 /// The placed parts and ICs of each feasible front end's board (keys "1x", "2x", "4x").
 void CountFrontEndBoards(const DesignResult& r, std::map<std::string, int>& parts,

@@ -56,11 +56,19 @@ SpiceRun NetlistStimulus(const Spec& spec, const CircuitDesign& d, std::uint64_t
                           spec.motion.min_speed.value(), spec.motion.max_speed.value(), spec.motion.min_speed.value());
   run.edges = q.edges;
   if (Multiplier(spec.pll.front_end) > 1) {
-    // The simulator's pulse is the nominal τ; the built R10-C10 differs by its E-series rounding
-    // and the threshold, which PC2 (rising edges only) does not see.
-    run.sig_source = fmt::format("the {} front end's output (U4: a pulse at every edge of {}, {:.4g} ms wide nominal), "
-                                 "from the motor and encoder model", ToString(spec.pll.front_end),
-                                 spec.pll.front_end == FrontEnd::k4x ? "A and B" : "A", 1e3 * FrontEndPulseS(spec));
+    // The netlist builds SIG from the encoder's channels with the board's gates and R10-C10; the
+    // simulator's pulse is the nominal τ, the built one differs by its E-series rounding, which
+    // PC2 (rising edges only) does not see. The channels are the experiment's own disc (seed).
+    run.front_end = DesignSigFrontEnd(spec);
+    const EncoderModel encoder = EncoderModel::FromSpec(spec, seed);
+    run.a_edges = encoder.Edges(q.motion, Second(q.t_begin), Second(q.t_end));
+    if (spec.pll.front_end == FrontEnd::k4x) {
+      run.b_edges = encoder.ChannelB().Edges(q.motion, Second(q.t_begin), Second(q.t_end));
+    }
+    run.sig_source = fmt::format("the {} front end (U5, U4, R10, C10 as on the board) on encoder channel{} {} from the "
+                                 "motor and encoder model: a pulse at every edge, {:.4g} ms wide (ln 2 R10 C10)",
+                                 ToString(spec.pll.front_end), spec.pll.front_end == FrontEnd::k4x ? "s" : "", spec.pll.front_end == FrontEnd::k4x ? "A and B" : "A",
+                                 1e3 * run.front_end.pulse_s);
   }
   run.t_begin = q.t_begin;
   run.t_end = q.t_end;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "design/circuit_design.hpp"
+#include "design/sig_front_end.hpp"
 #include "sim/encoder.hpp"
 #include "sim/profile.hpp"
 #include "spec/spec.hpp"
@@ -15,8 +16,12 @@ namespace tachopll {
 /// the locked start.
 struct SpiceRun {
   std::string title;
-  std::vector<EncoderEdge> edges;  ///< the SIG_IN stimulus (times in the simulator's frame)
+  std::vector<EncoderEdge> edges;  ///< what reaches SIG_IN in the simulator (its frame's times)
   std::string sig_source{"encoder square wave (edges from the motor and encoder model)"};
+  /// A 2x/4x front end: the encoder's channels, which the netlist's gates (U5, U4, R10, C10 as
+  /// on the board) turn into SIG; `edges` is then what the simulator makes of the same channels.
+  SigFrontEnd front_end;
+  std::vector<EncoderEdge> a_edges, b_edges;  ///< channel A (and B for 4x), the simulator's frame
   double t_begin{0.0};             ///< simulator time that becomes ngspice's t = 0
   double t_end{1.0};
   double initial_vco_in{0.0};      ///< C2 and the post-filter start here (locked state)

@@ -47,14 +47,15 @@ nlohmann::json MethodTableJson(const MethodTable& t) {
   return {{"profiles", t.profiles},          {"rows", rows},
           {"recommended", t.recommended},    {"capture_wins", t.capture_wins},
           {"edge_rate_hz", t.edge_rate_hz},  {"pll_must_win_by", kPllMustWinBy},
+          {"seed", t.seed},
           {"reason", t.reason}};
 }
 
 std::string FormatMethodTable(const MethodTable& t, int holes) {
   std::string out = fmt::format(
-      "\nWhich method to build (the same motion and disc imperfections; mean relative error in %, "
-      "{}; score = their mean)\n",
-      fmt::join(t.profiles, " / "));
+      "\nWhich method to build (the same motion and disc imperfections, seed {}; mean relative error in %, "
+      "{}; score = their mean; T (last interval) is shown, never recommended: it reads the duty as 1/2)\n",
+      t.seed, fmt::join(t.profiles, " / "));
   out += fmt::format("  {:<19} {:>5}  {:<24}  {:>7}  {:>5}  {}\n", "method", "holes", "rel.error %", "score %",
                      "parts", "cost class");
   for (const MethodRow& r : t.rows) {
@@ -71,13 +72,17 @@ std::string MethodTableMarkdown(const MethodTable& t, int holes) {
   std::string md = "## Which method to build\n\n";
   md += fmt::format(
       "Every SIG front end the designer tried and the microcontroller methods, on the same motion and the same "
-      "disc ({} holes, its duty and hole-position errors; the finer encoder's errors scaled to its pitch), "
-      "scored by the mean relative error Σ|e|/Σ|v| in % on the paper's profiles. T (full cycle) times each edge "
-      "against the previous edge of the same direction (the duty cancels); T (last interval) against the edge "
-      "just before it (half a period: the duty enters); both with a 1 MHz timer. Parts: the PLL's whole board "
-      "as the BOM lists it; a microcontroller method needs the Schmitt inverter, its 100 nF and the pull-up. "
-      "Rows on a finer encoder are for reference: they change the robot, not the board.\n\n",
-      holes);
+      "disc ({} holes, its duty and hole-position errors, seed {}; the finer encoder's errors scaled to its "
+      "pitch), scored by the mean relative error Σ|e|/Σ|v| in % on the paper's profiles. T (full cycle) times "
+      "each edge against the previous edge of the same direction (the duty cancels); T (last interval) against "
+      "the edge just before it (half a period read as if the duty were ½: a duty D puts 1/(2D) and 1/(2(1 − D)) "
+      "on alternate readings, so it is shown but never recommended); both with a 1 MHz timer. Parts: the PLL's "
+      "whole board as the BOM lists it; a microcontroller method needs the Schmitt inverter, its 100 nF and the "
+      "pull-up. The PLL must beat the best microcontroller method by more than {:.0f} % to be built (tachopll's "
+      "margin for the board's parts, calibration and ADC channel; another draw of the disc's errors moves these "
+      "figures by up to about 15 %). Rows on a finer encoder are for reference: they change the robot, not the "
+      "board.\n\n",
+      holes, t.seed, 100 * kPllMustWinBy);
   md += "| method | holes | " + fmt::format("{}", fmt::join(t.profiles, " | ")) +
         " | score | parts (ICs) | cost class | needs |\n|---|---|";
   for (size_t i = 0; i < t.profiles.size(); ++i) md += "---|";

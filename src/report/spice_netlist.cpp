@@ -24,14 +24,13 @@ std::string Parameters(const PllCircuit& c) {
   return n;
 }
 
-// The encoder square wave from the simulator's edges, 1 µs transitions.
-std::string Stimulus(const PllCircuit& c, const SpiceRun& run) {
-  const double vdd = c.vdd.value();
-  bool level = !run.edges.empty() && !run.edges.front().rising;
-  std::string pwl = fmt::format("* SIG_IN: {}\nVsig sig 0 PWL(0 {}", run.sig_source,
-                                level ? vdd : 0.0);
+// A square wave from the simulator's edges, 1 µs transitions, from the level before the first.
+std::string Pwl(const std::string& name, const std::string& node, const std::vector<EncoderEdge>& edges,
+                double vdd, const SpiceRun& run) {
+  bool level = !edges.empty() && !edges.front().rising;
+  std::string pwl = fmt::format("{} {} 0 PWL(0 {}", name, node, level ? vdd : 0.0);
   int on_line = 0;
-  for (const EncoderEdge& e : run.edges) {
+  for (const EncoderEdge& e : edges) {
     const double t = e.t - run.t_begin;
     if (t <= 0 || e.t > run.t_end) continue;
     pwl += fmt::format(" {:.9g} {} {:.9g} {}", t, level ? vdd : 0.0, t + 1e-6, e.rising ? vdd : 0.0);
@@ -42,6 +41,62 @@ std::string Stimulus(const PllCircuit& c, const SpiceRun& run) {
     }
   }
   return pwl + ")\n";
+}
+
+// The channel's level at t = 0 (before its first edge in the run).
+bool StartsHigh(const std::vector<EncoderEdge>& edges, const SpiceRun& run) {
+  bool level = !edges.empty() && !edges.front().rising;
+  for (const EncoderEdge& e : edges) {
+    if (e.t - run.t_begin > 0) break;
+    level = e.rising;
+  }
+  return level;
+}
+
+// SIG_IN: the encoder square wave (1x), or the board's 2x/4x front end on the encoder's channels:
+// U5A (and U5D) square A (and B), inverting; at 4x U4A makes A_SQ xor B_SQ; R10-C10 delays that,
+// U5B and U5C square the ramp again, and the last XOR gate gives a pulse at every edge. The gates
+// are XSPICE digital parts with 1 ns delays, their thresholds VDD/2 (the Schmitt inputs see clean
+// edges or the monotonic RC ramp here, so the hysteresis changes nothing but the pulse width's
+// threshold, which the report bands).
+std::string Stimulus(const PllCircuit& c, const SpiceRun& run) {
+  const double vdd = c.vdd.value();
+  const SigFrontEnd& fe = run.front_end;
+  if (!fe.present()) return "* SIG_IN: " + run.sig_source + "\n" + Pwl("Vsig", "sig", run.edges, vdd, run);
+  const bool quad = fe.kind == FrontEnd::k4x;
+  std::string n = "* SIG_IN: " + run.sig_source + "\n";
+  n += Pwl("Va", "a_in", run.a_edges, vdd, run);
+  if (quad) n += Pwl("Vb", "b_in", run.b_edges, vdd, run);
+  n += fmt::format(".model fe_adc adc_bridge(in_low={0:.6g} in_high={0:.6g})\n", 0.5 * vdd);
+  n += fmt::format(".model fe_dac dac_bridge(out_low=0 out_high={:.6g})\n", vdd);
+  n += ".model fe_inv d_inverter(rise_delay=1e-9 fall_delay=1e-9)\n";
+  n += ".model fe_xor d_xor(rise_delay=1e-9 fall_delay=1e-9)\n";
+  n += quad ? "Afe_in [a_in b_in] [d_a_in d_b_in] fe_adc\n" : "Afe_in [a_in] [d_a_in] fe_adc\n";
+  n += "* U5A squares A (inverting)\nAu5a d_a_in d_a_sq fe_inv\n";
+  const bool a_sq = !StartsHigh(run.a_edges, run);
+  bool src_high = a_sq;
+  std::string src = "d_a_sq";
+  if (quad) {
+    n += "* U5D squares B; U4A: A_SQ xor B_SQ, an edge at every edge of A and of B\n";
+    n += "Au5d d_b_in d_b_sq fe_inv\nAu4a [d_a_sq d_b_sq] d_ab fe_xor\n";
+    src = "d_ab";
+    src_high = a_sq != !StartsHigh(run.b_edges, run);
+  }
+  n += fmt::format("* R10-C10 delays {}; U5B and U5C square the ramp\n", quad ? "AB" : "A_SQ");
+  n += fmt::format("Afe_dly [{}] [dly_src] fe_dac\n", src);
+  n += fmt::format("R10 dly_src dly_rc {:.10g}\n", fe.r10_ohm);
+  n += fmt::format("C10 dly_rc 0 {:.10g} IC={}\n", fe.c10_farad, src_high ? vdd : 0.0);
+  n += "Afe_rc [dly_rc] [d_dly_rc] fe_adc\nAu5b d_dly_rc d_dly_n fe_inv\nAu5c d_dly_n d_dly fe_inv\n";
+  n += fmt::format("* {}: the pulse at every edge, through JP1 into pin 14\n", quad ? "U4B" : "U4A");
+  n += fmt::format("Au4{} [{} d_dly] d_sig_fe fe_xor\n", quad ? "b" : "a", src);
+  // Not on the board: XSPICE settles the gates' paths in the first nanoseconds, one inverter
+  // apart, and the XOR would pass that as a SIG edge that PC2 takes for a phase error. SIG is
+  // held low for the first microsecond (the first encoder edge comes milliseconds later).
+  n += "* start-up hold (simulation only): SIG low for 1 us while the gates settle\n";
+  n += fmt::format("Vsu su 0 PWL(0 0 1e-06 0 1.001e-06 {:.6g})\nAfe_su [su] [d_su] fe_adc\n", vdd);
+  n += "Afe_hold [d_sig_fe d_su] d_sig fe_and\n.model fe_and d_and(rise_delay=1e-9 fall_delay=1e-9)\n";
+  n += "Afe_sig [d_sig] [sig] fe_dac\n";
+  return n;
 }
 
 // VCO: θ in cycles on a 1 F capacitor, dθ/dt = f(VCO_IN), squared by a B-source.
@@ -124,9 +179,11 @@ std::string Filters(const PllCircuit& c, const SpiceRun& run) {
 }
 
 std::string Control(const SpiceRun& run) {
-  std::string n = ".control\nset wr_singlescale\nsave v(vin) v(c2) v(out) v(theta) v(vup) v(vdn)\n";
+  std::string n = ".control\nset wr_singlescale\nsave v(vin) v(c2) v(out) v(theta) v(vup) v(vdn) v(sig)\n";
   n += fmt::format("tran {:.6g} {:.9g} 0 {:.6g} uic\n", run.max_step, run.t_end - run.t_begin, run.max_step);
-  if (!run.output_file.empty()) n += fmt::format("wrdata {} v(vin) v(c2) v(out) v(theta) v(vup) v(vdn)\n", run.output_file);
+  if (!run.output_file.empty()) {
+    n += fmt::format("wrdata {} v(vin) v(c2) v(out) v(theta) v(vup) v(vdn) v(sig)\n", run.output_file);
+  }
   return n + "quit\n.endc\n.end\n";
 }
 

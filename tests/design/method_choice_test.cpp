@@ -47,7 +47,7 @@ const Spec& Pioneer() {
 TEST_CASE("Method table: the PLL is built when it beats the best capture by more than 10 %") {
   // PLL 2x 0.010 against T full cycle 0.0115: 0.010 < 0.0115/1.1 = 0.01045, so the board wins.
   const MethodTable t = BuildMethodTable(Pioneer(), Runs(0.010, 0.014, 0.0115, 0.013, 0.001),
-                                         {{"2x", 54}, {"1x", 50}}, {{"2x", 7}, {"1x", 6}}, 1e6);
+                                         {{"2x", 54}, {"1x", 50}}, {{"2x", 7}, {"1x", 6}}, 1e6, 1);
   REQUIRE(t.rows.size() == 7);
   CHECK(t.rows[0].method == "PLL");
   CHECK(t.rows[0].chosen);
@@ -56,8 +56,9 @@ TEST_CASE("Method table: the PLL is built when it beats the best capture by more
   CHECK(t.rows[1].parts == 50);
   CHECK_FALSE(t.capture_wins);
   CHECK(t.recommended == "PLL 2x");
-  // 1 − 0.010/0.0115 = 13 %.
-  CHECK(t.reason.find("13 % below the best microcontroller method, T (full cycle)") != std::string::npos);
+  // 0.0115/0.010 − 1 = 15 % (the rule's own base: capture > 1.1 × PLL).
+  CHECK(t.reason.find("the best microcontroller method, T (full cycle), is 15 % higher") != std::string::npos);
+  CHECK(t.reason.find("counts the encoder's edges for odometry") != std::string::npos);
   // The 4096-line M row (0.1 %) is far better but another encoder: a reference, not a choice.
   const MethodRow& fine = t.rows.back();
   CHECK(fine.holes == 4096);
@@ -65,17 +66,16 @@ TEST_CASE("Method table: the PLL is built when it beats the best capture by more
   CHECK(fine.cost_class == "a 4096-line encoder");
 }
 
-TEST_CASE("Method table: a capture within 10 % of the PLL wins, and the last-interval caveat names the duty") {
-  // T last 0.0105 against PLL 2x 0.010: within 5 %, inside the 10 % margin.
-  const MethodTable t = BuildMethodTable(Pioneer(), Runs(0.010, 0.014, 0.0125, 0.0105, 0.001),
-                                         {{"2x", 54}, {"1x", 50}}, {{"2x", 7}, {"1x", 6}}, 1e6);
+TEST_CASE("Method table: a capture within 10 % of the PLL wins; the last interval is shown but never recommended") {
+  // T full cycle 0.0105 against PLL 2x 0.010: 5 % higher, inside the 10 % margin. T last interval
+  // 0.009 is lower still but rests on the duty being exactly ½.
+  const MethodTable t = BuildMethodTable(Pioneer(), Runs(0.010, 0.014, 0.0105, 0.009, 0.001),
+                                         {{"2x", 54}, {"1x", 50}}, {{"2x", 7}, {"1x", 6}}, 1e6, 1);
   CHECK(t.capture_wins);
-  CHECK(t.recommended == "T (last interval)");
-  CHECK(t.reason.find("A microcontroller capture wins") != std::string::npos);
-  CHECK(t.reason.find("within 5 %") != std::string::npos);
+  CHECK(t.recommended == "T (full cycle)");
+  CHECK(t.reason.find("Before building this board: a microcontroller capture wins") != std::string::npos);
+  CHECK(t.reason.find("5 % higher, inside the 10 %") != std::string::npos);
   CHECK(t.reason.find("with 3 parts instead of 54") != std::string::npos);
-  CHECK(t.reason.find("duty as exactly 0.5") != std::string::npos);
-  CHECK(t.reason.find("T, full cycle: 1.250 %") != std::string::npos);
   // The Pioneer's disc at 1.6 m/s: 2 · 38/(π · 0.185 m) · 1.6 = 209 edges/s, no DMA note.
   CHECK(t.edge_rate_hz == Approx(2 * 38 / (kPi * 0.185) * 1.6).epsilon(1e-3));
   CHECK(t.reason.find("DMA") == std::string::npos);
@@ -84,11 +84,11 @@ TEST_CASE("Method table: a capture within 10 % of the PLL wins, and the last-int
 TEST_CASE("Method table: an unlocked PLL is never recommended") {
   std::vector<ScenarioResult> runs = Runs(0.001, 0.014, 0.0125, 0.013, 0.001);
   runs[1].pll_method.locked = false;  // 2x slips on the triangle
-  const MethodTable t = BuildMethodTable(Pioneer(), runs, {}, {}, 1e6);
-  // 1x (0.014) against T full cycle (0.0125): the capture wins by 11 %.
+  const MethodTable t = BuildMethodTable(Pioneer(), runs, {}, {}, 1e6, 1);
+  // 1x (0.014) against T full cycle (0.0125): the capture is 11 % lower and wins.
   CHECK(t.capture_wins);
   CHECK(t.recommended == "T (full cycle)");
-  CHECK(t.reason.find("PLL 1x") != std::string::npos);
+  CHECK(t.reason.find("for the PLL 1x (11 % lower)") != std::string::npos);
 }
 
 }  // namespace tachopll

@@ -12,6 +12,8 @@
 
 #include "chips/chip_library.hpp"
 #include "design/design_file.hpp"
+#include "design/designer.hpp"
+#include "spec/spec_json.hpp"
 #include "design/netlist_stimulus.hpp"
 #include "report/spice_netlist.hpp"
 #include "sim/pll_simulator.hpp"
@@ -22,7 +24,7 @@ namespace {
 
 // ngspice's wrdata columns (wr_singlescale): time, then the netlist's saved vectors.
 struct SpiceTrace {
-  std::vector<double> t, vin, c2, out, theta, vup, vdn;
+  std::vector<double> t, vin, c2, out, theta, vup, vdn, sig;
 
   double At(const std::vector<double>& y, double time) const {
     const auto it = std::lower_bound(t.begin(), t.end(), time);
@@ -58,8 +60,8 @@ SpiceTrace RunNgspice(const std::string& stem, const std::string& netlist, doubl
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in((dir / "netlist.out").string());
   SpiceTrace tr;
-  double cols[7];
-  while (in >> cols[0] >> cols[1] >> cols[2] >> cols[3] >> cols[4] >> cols[5] >> cols[6]) {
+  double cols[8];
+  while (in >> cols[0] >> cols[1] >> cols[2] >> cols[3] >> cols[4] >> cols[5] >> cols[6] >> cols[7]) {
     tr.t.push_back(cols[0] + t_begin);
     tr.vin.push_back(cols[1]);
     tr.c2.push_back(cols[2]);
@@ -67,6 +69,7 @@ SpiceTrace RunNgspice(const std::string& stem, const std::string& netlist, doubl
     tr.theta.push_back(cols[4]);
     tr.vup.push_back(cols[5]);
     tr.vdn.push_back(cols[6]);
+    tr.sig.push_back(cols[7]);
   }
   std::filesystem::remove_all(dir);  // netlist.out is tens of MB
   return tr;
@@ -81,14 +84,12 @@ int RisingEdges(const std::vector<EncoderEdge>& edges, double a, double b) {
 
 // Runs every check below on one sample; returns the ADC-side samples compared (> 0 once the run
 // reached its end), so that each test case asserts on its own line too.
-size_t CheckSampleNetlist(const std::string& stem) {
-  const LoadedDesign loaded =
-      LoadDesignFile(test::SourcePath("reports/" + stem + "/design.json"), ChipLibrary::Builtin());
+size_t CheckNetlist(const std::string& stem, const LoadedDesign& loaded, bool committed) {
   const SpiceRun run = NetlistStimulus(loaded.spec, loaded.design, 42);
   const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
   // The committed netlist is the one this design and stimulus give.
   const std::string netlist = SpiceNetlist(circuit, run);
-  CHECK(netlist == test::ReadFile(test::SourcePath("reports/" + stem + "/netlist.cir")));
+  if (committed) CHECK(netlist == test::ReadFile(test::SourcePath("reports/" + stem + "/netlist.cir")));
 
   // The range-steps stimulus: lowest speed until t_up, highest until t_down, lowest to the end.
   const auto& table = run.profile.table();
@@ -135,6 +136,35 @@ size_t CheckSampleNetlist(const std::string& stem) {
   CHECK(swing > 0.25 * circuit.vdd.value());
   CHECK((v_high - v_low) == Approx(swing).margin(0.02 * swing));
 
+  // 5. A 2x/4x front end is built from gates in the netlist (U5, U4, R10, C10 on the encoder's
+  // channels): SIG_IN rises at every edge the simulator's front end makes, in the slow hold and
+  // the fast one alike, and each pulse lasts ln 2 · R10 · C10 (a VDD/2 threshold), to 5 % plus
+  // two time steps.
+  if (run.front_end.present()) {
+    const double half = 0.5 * circuit.vdd.value();
+    std::vector<double> rises, widths;
+    for (size_t k = 1; k < ng.t.size(); ++k) {
+      if (ng.sig[k] > half && ng.sig[k - 1] <= half) rises.push_back(ng.t[k]);
+      if (ng.sig[k] <= half && ng.sig[k - 1] > half && !rises.empty()) widths.push_back(ng.t[k] - rises.back());
+    }
+    for (const auto& [a, b] : {std::pair{t_up / 2, t_up}, std::pair{t_down - hold_high / 2, t_down}}) {
+      const auto count = std::count_if(rises.begin(), rises.end(), [&](double t) { return t >= a && t < b; });
+      INFO("SIG rising edges in [" << a << ", " << b << "): ngspice " << count << ", simulator "
+                                   << RisingEdges(run.edges, a, b));
+      CHECK(std::abs(static_cast<int>(count) - RisingEdges(run.edges, a, b)) <= 1);
+    }
+    REQUIRE(widths.size() > 10);
+    double mean = 0;
+    for (double w : widths) mean += w / static_cast<double>(widths.size());
+    INFO("SIG pulse " << mean << " s, ln 2 R10 C10 = " << run.front_end.pulse_s << " s");
+    CHECK(std::abs(mean - run.front_end.pulse_s) < 0.05 * run.front_end.pulse_s + 2 * run.max_step);
+    // The 2x doubles A's edges: twice A's rising edges over the whole run, within one.
+    if (run.front_end.kind == FrontEnd::k2x) {
+      const int a_rises = RisingEdges(run.a_edges, run.t_begin, run.t_end);
+      CHECK(std::abs(static_cast<int>(rises.size()) - 2 * a_rises) <= 2);
+    }
+  }
+
   // 4. The ADC-side voltage follows the built-in simulator's on the same edges. Stated tolerance:
   // 2 % of the ADC's reference worst (the steps' transients: ngspice resolves each PC2 pulse to
   // its time step), 0.2 % mean.
@@ -157,6 +187,11 @@ size_t CheckSampleNetlist(const std::string& stem) {
   return ours.samples.size();
 }
 
+size_t CheckSampleNetlist(const std::string& stem) {
+  return CheckNetlist(
+      stem, LoadDesignFile(test::SourcePath("reports/" + stem + "/design.json"), ChipLibrary::Builtin()), true);
+}
+
 }  // namespace
 
 TEST_CASE("netlist.cir runs in ngspice and does its job: pioneer-2dx") {
@@ -174,6 +209,27 @@ TEST_CASE("netlist.cir runs in ngspice and does its job: fast-amr-500line") {
 
 TEST_CASE("netlist.cir runs in ngspice and does its job: quadrature-2wd") {
   CHECK(CheckSampleNetlist("quadrature-2wd") > 100);
+}
+
+TEST_CASE("netlist.cir with the 4x front end's gates runs in ngspice and does its job: quadrature-2wd designed at 4x") {
+  // No sample builds 4x (the two-channel kit's 5° A/B error makes 2x better), so its gates are
+  // checked on the kit designed for 4x: U5A, U5D, U4A (A xor B), R10-C10, U5B, U5C and U4B.
+  Spec spec = LoadSpecFile(test::SourcePath("designs/quadrature-2wd.json"));
+  spec.pll.front_end = FrontEnd::k4x;
+  DesignOptions options;
+  options.monte_carlo_builds = 0;
+  options.validate = false;
+  const DesignResult r = RunDesign(spec, "quadrature-2wd at 4x", ChipLibrary::Builtin(), options);
+  REQUIRE(r.feasible);
+  LoadedDesign loaded;
+  loaded.spec = r.check.spec;
+  loaded.design = r.chosen.snapped;
+  const std::string netlist = SpiceNetlist(BuildCircuit(loaded.spec, loaded.design),
+                                           NetlistStimulus(loaded.spec, loaded.design, 42));
+  CHECK_THAT(netlist, Catch::Contains("Vb b_in 0 PWL("));
+  CHECK_THAT(netlist, Catch::Contains("Au4a [d_a_sq d_b_sq] d_ab fe_xor"));
+  CHECK_THAT(netlist, Catch::Contains("Au4b [d_ab d_dly] d_sig_fe fe_xor"));
+  CHECK(CheckNetlist("quadrature-2wd-4x", loaded, false) > 100);
 }
 
 TEST_CASE("Every feasible sample's netlist is checked here") {

@@ -56,9 +56,9 @@ Pair Run(double motor_fn_hz, const std::string& name) {
   const std::string cmd = "cd " + dir.string() + " && ngspice -b netlist.cir > ngspice.log 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(run.output_file);
-  // wrdata with one time column: time, v(vin), v(c2), v(out), v(theta), v(vup), v(vdn).
-  double t, vin, c2, adc, theta, up, dn;
-  while (in >> t >> vin >> c2 >> adc >> theta >> up >> dn) {
+  // wrdata with one time column: time, v(vin), v(c2), v(out), v(theta), v(vup), v(vdn), v(sig).
+  double t, vin, c2, adc, theta, up, dn, sig;
+  while (in >> t >> vin >> c2 >> adc >> theta >> up >> dn >> sig) {
     out.ngspice.t.push_back(t + t_begin);
     out.ngspice.vin.push_back(vin);
     out.ngspice.c2.push_back(c2);
