@@ -46,7 +46,7 @@ struct MethodTable {
 /// The margin by which the PLL must beat the best microcontroller method on the same disc
 /// before the board is worth its parts, its calibration and an ADC channel: the capture's score
 /// must exceed (1 + this) × the PLL's (tachopll's choice). The figures move with the draw of the
-/// disc's errors (the hobby kit's T method: 1.05 … 1.23 % over seeds 1, 2, 3, 42), so a verdict
+/// disc's errors (the hobby kit's T method: 1.05 % with seed 1, 1.22 % with seed 42), so a verdict
 /// near the margin is a tie either way.
 inline constexpr double kPllMustWinBy = 0.10;
 

@@ -80,7 +80,8 @@ std::string MethodTableMarkdown(const MethodTable& t, int holes) {
       "whole board as the BOM lists it; a microcontroller method needs the Schmitt inverter, its 100 nF and the "
       "pull-up. The PLL must beat the best microcontroller method by more than {:.0f} % to be built (tachopll's "
       "margin for the board's parts, calibration and ADC channel; another draw of the disc's errors moves these "
-      "figures by up to about 15 %). Rows on a finer encoder are for reference: they change the robot, not the "
+      "figures: the hobby kit's T method reads 1.05 % with compare's seed 1 and 1.22 % with seed 42, so a verdict "
+      "near the margin is a tie either way). Rows on a finer encoder are for reference: they change the robot, not the "
       "board.\n\n",
       holes, t.seed, 100 * kPllMustWinBy);
   md += "| method | holes | " + fmt::format("{}", fmt::join(t.profiles, " | ")) +
