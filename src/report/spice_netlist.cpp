@@ -24,10 +24,20 @@ std::string Parameters(const PllCircuit& c) {
   return n;
 }
 
-// A square wave from the simulator's edges, 1 µs transitions, from the level before the first.
+// The channel's level at t = 0 (before its first edge in the run).
+bool StartsHigh(const std::vector<EncoderEdge>& edges, const SpiceRun& run) {
+  bool level = !edges.empty() && !edges.front().rising;
+  for (const EncoderEdge& e : edges) {
+    if (e.t - run.t_begin > 0) break;
+    level = e.rising;
+  }
+  return level;
+}
+
+// A square wave from the simulator's edges, 1 µs transitions, from the level at t = 0.
 std::string Pwl(const std::string& name, const std::string& node, const std::vector<EncoderEdge>& edges,
                 double vdd, const SpiceRun& run) {
-  bool level = !edges.empty() && !edges.front().rising;
+  bool level = StartsHigh(edges, run);
   std::string pwl = fmt::format("{} {} 0 PWL(0 {}", name, node, level ? vdd : 0.0);
   int on_line = 0;
   for (const EncoderEdge& e : edges) {
@@ -41,16 +51,6 @@ std::string Pwl(const std::string& name, const std::string& node, const std::vec
     }
   }
   return pwl + ")\n";
-}
-
-// The channel's level at t = 0 (before its first edge in the run).
-bool StartsHigh(const std::vector<EncoderEdge>& edges, const SpiceRun& run) {
-  bool level = !edges.empty() && !edges.front().rising;
-  for (const EncoderEdge& e : edges) {
-    if (e.t - run.t_begin > 0) break;
-    level = e.rising;
-  }
-  return level;
 }
 
 // SIG_IN: the encoder square wave (1x), or the board's 2x/4x front end on the encoder's channels:
