@@ -30,6 +30,9 @@ Dielectric ReadDielectric(const json& j, const std::string& path, Problems& prob
   d.rating_v = r.Number("rating_v", Closed(1.0, 1e4), true).value_or(0.0);
   d.insulation_s = r.Number("insulation_s", Closed(1.0, 1e9), true).value_or(1.0);
   d.dc_bias_loss = r.Number("dc_bias_loss", Closed(0.0, 1.0), true).value_or(0.0);
+  if (auto series = r.String("stock_series", {"E6", "E12", "E24", "E48", "E96", "E192"}, false)) {
+    d.stock_series = ParseESeries(*series);
+  }
   d.source = r.String("source", {}, true).value_or("");
   r.RejectUnknownKeys();
   return d;
@@ -114,6 +117,29 @@ const Dielectric* PassiveLibrary::Find(std::string_view name) const {
     if (d.name == name) return &d;
   }
   return nullptr;
+}
+
+ESeries PassiveLibrary::StockSeries(const std::string& role, double farad, bool smd, double vdd_max,
+                                    ESeries wanted) const {
+  const Dielectric* d = DielectricFor(role, farad, smd, vdd_max);
+  // ESeries is ordered coarse to fine: the coarser of the two is the smaller.
+  if (d == nullptr || !d->stock_series || *d->stock_series >= wanted) return wanted;
+  return *d->stock_series;
+}
+
+double PassiveLibrary::SnapCapacitor(const std::string& role, double x, bool up, double lo, double hi, bool smd,
+                                     double vdd_max, ESeries wanted) const {
+  const auto snap = [&](ESeries s) {
+    double v = up ? Neighbours(x, s).above : Neighbours(x, s).below;
+    if (v < lo) v = Neighbours(lo, s).above;
+    if (v > hi) v = Neighbours(hi, s).below;
+    return v;
+  };
+  const double v = snap(wanted);
+  const ESeries stock = StockSeries(role, v, smd, vdd_max, wanted);
+  // A value only sold to order (an E12 step of an E6 film series): the stock value on the same
+  // side. It may land on another dielectric (110 nF down: 100 nF C0G), which is sold at any step.
+  return stock == wanted ? v : snap(stock);
 }
 
 const Dielectric* PassiveLibrary::DielectricFor(const std::string& role, double farad, bool smd,

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "chips/eseries.hpp"
 
 namespace tachopll {
 
@@ -19,6 +22,8 @@ struct Dielectric {
   double rating_v{0.0};        ///< the lowest DC voltage rating the series is sold at, V
   double insulation_s{0.0};    ///< the guaranteed minimum R_is·C, s: the leakage is C·V/this
   double dc_bias_loss{0.0};    ///< relative capacitance lost at the rated voltage
+  /// The coarsest series its maker stocks (WIMA film: E6, E12 to order); nullopt: any series.
+  std::optional<ESeries> stock_series;
   std::string source;
 };
 
@@ -51,6 +56,15 @@ class PassiveLibrary {
   /// gets: the first of the role's preferences that is sold at that value for the mounting
   /// (`smd`) and rated for 1.25 × `vdd_max` (it sees at most VDD), or nullptr when none is.
   const Dielectric* DielectricFor(const std::string& role, double farad, bool smd, double vdd_max) const;
+  /// The series a capacitor of `role` near `farad` is snapped to: `wanted` (the spec's
+  /// capacitor_series), or the dielectric's stock series where that is coarser (WIMA film: E6),
+  /// so that every value the design names is sold from stock.
+  ESeries StockSeries(const std::string& role, double farad, bool smd, double vdd_max, ESeries wanted) const;
+  /// x rounded down (or up) to the stock series of the value it lands on (StockSeries), inside
+  /// [lo, hi]: first in `wanted`; where that value's dielectric is stocked in a coarser series,
+  /// again in that series.
+  double SnapCapacitor(const std::string& role, double x, bool up, double lo, double hi, bool smd, double vdd_max,
+                       ESeries wanted) const;
   /// The derating: a capacitor is rated for this × the highest supply.
   static constexpr double kVoltageDerating = 1.25;
   /// The largest value any allowed dielectric of `role` rated for 1.25 × `vdd_max` reaches (F).

@@ -90,6 +90,14 @@ void OrderResistor(BoardPart& p, double ohm, double tolerance, bool smd) {
 }
 
 // A capacitor of the loop or readout: the dielectric the passive table gives its role.
+// A value its series does not stock (a design read back from a file, or a spec asking for it):
+// said on the row, since a distributor fills it only to order.
+std::string ToOrder(double farad, const Dielectric* d) {
+  if (d == nullptr || !d->stock_series || std::abs(Nearest(farad, *d->stock_series) / farad - 1.0) < 1e-9) return "";
+  return fmt::format("; not a {} value: made to order only (WIMA sells E12 steps on request)",
+                     ToString(*d->stock_series));
+}
+
 void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tolerance, bool smd, const char* why) {
   p.tolerance = Percent(tolerance);
   if (d == nullptr) {
@@ -134,8 +142,9 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
   if (smd) {
     p.footprint = "Capacitor_SMD:C_1812_4532Metric";
     p.description = fmt::format("capacitor, {} (WIMA SMD-{}, {}, 63 V, +/-{:g} %; order code by box size from the "
-                                "series table, 1812 assumed), {} ({})",
-                                d->name, pet ? "PET" : "PP", FormatSi(farad, "F"), 100 * tolerance, tc, why);
+                                "series table, 1812 assumed), {} ({}){}",
+                                d->name, pet ? "PET" : "PP", FormatSi(farad, "F"), 100 * tolerance, tc, why,
+                                ToOrder(farad, d));
     return;
   }
   const bool mkp4 = !pet && farad > 1e-6 * (1 + 1e-9);
@@ -145,9 +154,9 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
                      : fmt::format("Capacitor_THT:C_Rect_L7.2mm_W{:.1f}mm_P5.00mm_FKS2_FKP2_MKS2_MKP2", w);
   p.datasheet = pet ? "WIMA MKS 2" : mkp4 ? "WIMA MKP 4" : "WIMA MKP 2";
   p.description = fmt::format("capacitor, {} (WIMA {}, {}, 63 V, +/-{:g} %, {} mm pitch; order code by box size from "
-                              "the series table), {} ({})",
+                              "the series table), {} ({}){}",
                               d->name, pet ? "MKS 2" : mkp4 ? "MKP 4" : "MKP 2", FormatSi(farad, "F"), 100 * tolerance,
-                              mkp4 ? 10 : 5, tc, why);
+                              mkp4 ? 10 : 5, tc, why, ToOrder(farad, d));
 }
 
 void OrderDecoupling(BoardPart& p, bool smd) {
@@ -602,7 +611,8 @@ Board BuildBoard(const DesignResult& r) {
       BoardPart cx = TwoPin(cref, FormatPartValue(m.c.value(), false, 3), node, "GND");
       OrderCapacitor(cx, m.c.value(), lib.DielectricFor("timing", m.c.value(), smd, vmax), s.parts.capacitor_tolerance, smd,
                      "sets a monostable's period: a stable dielectric");
-      cx.series = s.parts.capacitor_series;
+      cx.series = ToString(lib.StockSeries("timing", m.c.value(), smd, vmax,
+                                           ParseESeries(s.parts.capacitor_series).value_or(ESeries::kE12)));
       cx.rationale = fmt::format("{}: C_X (between U6's Cx and RxCx pins, Cx at VSS)", what);
       b.parts.push_back(cx);
     };

@@ -5,12 +5,26 @@
 #include <algorithm>
 #include <cmath>
 
+#include "chips/eseries.hpp"
+#include "chips/passive_library.hpp"
 #include "units/engineering_notation.hpp"
 
 namespace tachopll {
 
+namespace {
+
+// The series a capacitor's value was snapped to: the spec's, or its dielectric's stock series
+// where that is coarser (PassiveLibrary::StockSeries).
+std::string CapSeries(const Spec& spec, const char* role, double farad) {
+  const auto wanted = ParseESeries(spec.parts.capacitor_series);
+  if (!wanted) return spec.parts.capacitor_series;
+  return ToString(PassiveLibrary::Builtin().StockSeries(role, farad, spec.parts.smd, spec.SupplyMaxV(), *wanted));
+}
+
+}  // namespace
+
 std::vector<Component> CircuitDesign::Components(const Spec& spec) const {
-  const std::string rser = spec.parts.resistor_series, cser = spec.parts.capacitor_series;
+  const std::string rser = spec.parts.resistor_series;
   const double rtol = spec.parts.resistor_tolerance, ctol = spec.parts.capacitor_tolerance;
   std::vector<Component> c;
   if (trim.present()) {
@@ -33,7 +47,7 @@ std::vector<Component> CircuitDesign::Components(const Spec& spec) const {
     c.push_back({"R2", vco.r2.value(), 0, "ohm", rser, rtol,
                  "VCO offset: the frequency at VCO_IN = 0 (pin 12)"});
   }
-  c.push_back({"C1", vco.c1.value(), 0, "F", cser, ctol,
+  c.push_back({"C1", vco.c1.value(), 0, "F", CapSeries(spec, "timing", vco.c1.value()), ctol,
                "VCO timing capacitor (pins 6-7): with R1 maps the speed range onto VCO_IN"});
   c.push_back({"R3", filter.r3.value(), 0, "ohm", rser, rtol,
                "loop filter series resistor: with C2 sets the loop bandwidth"});
@@ -41,7 +55,7 @@ std::vector<Component> CircuitDesign::Components(const Spec& spec) const {
     c.push_back({"R4", filter.r4.value(), 0, "ohm", rser, rtol,
                  "loop filter zero (R4 + C2): sets the loop damping"});
   }
-  c.push_back({"C2", filter.c2.value(), 0, "F", cser, ctol,
+  c.push_back({"C2", filter.c2.value(), 0, "F", CapSeries(spec, "loop", filter.c2.value()), ctol,
                "loop filter capacitor: holds VCO_IN, attenuates the comparator ripple"});
   for (size_t i = 0; i < filter.post.size(); ++i) {
     const PostFilterStage& p = filter.post[i];
@@ -52,7 +66,8 @@ std::vector<Component> CircuitDesign::Components(const Spec& spec) const {
                    fmt::format("readout divider to ground: scales VCO_IN by {:.3f} into the ADC's range",
                                p.Gain())});
     }
-    c.push_back({fmt::format("C{}", 3 + i), p.c.value(), 0, "F", cser, ctol, "post-filter capacitor"});
+    c.push_back({fmt::format("C{}", 3 + i), p.c.value(), 0, "F", CapSeries(spec, "post", p.c.value()), ctol,
+                 "post-filter capacitor"});
   }
   if (readout == Readout::kPin10) {
     c.push_back({"RS", rs.value(), 0, "ohm", rser, rtol,

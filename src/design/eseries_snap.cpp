@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "chips/passive_library.hpp"
 #include "design/calibration.hpp"
 #include "design/complete_design.hpp"
 #include "design/vco_sizing.hpp"
@@ -18,13 +19,19 @@ double SnapToSeries(double x, ESeries s, double lo, double hi, bool up) {
 
 namespace {
 
+// A capacitor of `role` snapped to the series its dielectric is stocked in (PassiveLibrary).
+double SnapC(const DesignContext& c, const char* role, double x, double lo, double hi, bool up) {
+  return PassiveLibrary::Builtin().SnapCapacitor(role, x, up, lo, hi, c.spec.parts.smd, c.spec.SupplyMaxV(),
+                                                 c.cseries);
+}
+
 std::vector<VcoParts> VcoSets(const DesignContext& c, const CircuitDesign& ideal) {
   const VcoCoefficients k = c.chip.vco.CoefficientsAt(c.vdd);
   const double product = (ideal.vco.r1 + k.ron1).value() * (ideal.vco.c1 + k.cp1).value();
   const double c1lo = c.chip.C1Min(c.vdd).value();
   std::vector<VcoParts> vcos;
   for (bool cu : {false, true}) {
-    const double c1 = SnapToSeries(ideal.vco.c1.value(), c.cseries, c1lo, c.chip.c1.max, cu);
+    const double c1 = SnapC(c, "timing", ideal.vco.c1.value(), c1lo, c.chip.c1.max, cu);
     if (c.trimmed) {
       // A trimmed R1 is set on the bench: only C1 is a series value; R1's fixed part and the
       // trimmer are chosen around the exact R1 (CompleteDesign).
@@ -52,7 +59,7 @@ std::vector<LoopFilterParts> LoopSets(const DesignContext& c, const CircuitDesig
   const double tau_sum = (ideal.filter.r3.value() + r4) * ideal.filter.c2.value();
   const double tau2 = r4 * ideal.filter.c2.value();
   for (bool cu : {false, true}) {
-    const double c2 = SnapToSeries(ideal.filter.c2.value(), c.cseries, 1e-10, 1e-3, cu);
+    const double c2 = SnapC(c, "loop", ideal.filter.c2.value(), 1e-10, 1e-3, cu);
     for (bool ru : {false, true}) {
       LoopFilterParts f = ideal.filter;
       f.c2 = Farad(c2);
@@ -79,7 +86,7 @@ std::vector<std::vector<PostFilterStage>> PostSets(const DesignContext& c, const
   const PostFilterStage& p = ideal.filter.post.front();
   const double tau = p.TimeConstant(), k = p.Gain();
   for (bool cu : {false, true}) {
-    const double c3 = SnapToSeries(p.c.value(), c.cseries, 1e-10, 1e-3, cu);
+    const double c3 = SnapC(c, "post", p.c.value(), 1e-10, 1e-3, cu);
     for (bool ru : {false, true}) {
       PostFilterStage s;
       s.c = Farad(c3);

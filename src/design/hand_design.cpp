@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chips/eseries.hpp"
+#include "chips/passive_library.hpp"
 #include "design/calibration.hpp"
 #include "window/frequency_window.hpp"
 
@@ -13,6 +14,16 @@ namespace {
 double Snap(double x, const std::string& series, double lo, double hi) {
   const ESeries s = ParseESeries(series).value_or(ESeries::kE24);
   return std::clamp(Nearest(x, s), Neighbours(lo, s).above, Neighbours(hi, s).below);
+}
+
+// A capacitor of `role`: the nearest value, in the series its dielectric is stocked in there
+// (WIMA film: E6; PassiveLibrary::StockSeries).
+ESeries CapSeries(const Spec& spec, const char* role, double x) {
+  const ESeries wanted = ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12);
+  return PassiveLibrary::Builtin().StockSeries(role, Nearest(x, wanted), spec.parts.smd, spec.SupplyMaxV(), wanted);
+}
+double SnapCap(const Spec& spec, const char* role, double x, double lo, double hi) {
+  return Snap(x, ToString(CapSeries(spec, role, x)), lo, hi);
 }
 
 // Step 1: R1 at 220 kΩ, C1 from the law so that the top of the usable input range gives
@@ -25,8 +36,8 @@ VcoParts HandVco(const Spec& spec, const ChipModel& chip, const FrequencyWindow&
   const double drive = k.alpha_per_v * SoftKnee(chip.UsableHigh(vdd).value() - k.threshold.value(), k.softness.value());
   const double rc = std::max(drive, 1e-9) / f_top;
   const double c1_min = chip.C1Min(vdd).value();
-  const double c1 = Snap(std::clamp(rc / (220e3 + k.ron1.value()) - k.cp1.value(), c1_min, chip.c1.max),
-                         spec.parts.capacitor_series, c1_min, chip.c1.max);
+  const double c1 = SnapCap(spec, "timing", std::clamp(rc / (220e3 + k.ron1.value()) - k.cp1.value(), c1_min, chip.c1.max),
+                            c1_min, chip.c1.max);
   VcoParts p;
   p.c1 = Farad(c1);
   p.r1 = Ohm(Snap(rc / (c1 + k.cp1.value()) - k.ron1.value(), spec.parts.resistor_series, chip.r1.min,
@@ -38,7 +49,7 @@ VcoParts HandVco(const Spec& spec, const ChipModel& chip, const FrequencyWindow&
 void HandRc(const Spec& spec, const FrequencyWindow& w, LoopFilterParts& f) {
   const double fc = std::sqrt(w.f_vmax.value() * w.f_emin.value());
   const double tau = 1.0 / (2 * kPi * fc);
-  const double c2 = Snap(tau / 100e3, spec.parts.capacitor_series, 1e-9, 100e-6);
+  const double c2 = SnapCap(spec, "loop", tau / 100e3, 1e-9, 100e-6);
   f.r3 = Ohm(Snap(tau / c2, spec.parts.resistor_series, 1e3, 10e6));
   f.c2 = Farad(c2);
 }
@@ -58,9 +69,8 @@ void HandLagLead(const Spec& spec, const CircuitDesign& d, const FrequencyWindow
   const double sum = kd * kv / (wn * wn);
   const double tau2 = std::max((2 * zeta * wn * sum - 1.0) / (kd * kv), 0.01 * sum);
   // R3 + R4 ≤ 100 kΩ: the PC2 3-state leakage (datasheet maximum) then drops < 0.2 V on them.
-  const std::string& cs = spec.parts.capacitor_series;
-  const double c2 = Snap(sum / 100e3, cs, 1e-9, 100e-6);
-  const double c2_up = c2 < sum / 100e3 ? Step(c2, ParseESeries(cs).value_or(ESeries::kE12), 1) : c2;
+  const double c2 = SnapCap(spec, "loop", sum / 100e3, 1e-9, 100e-6);
+  const double c2_up = c2 < sum / 100e3 ? Step(c2, CapSeries(spec, "loop", c2), 1) : c2;
   const double r4 = Snap(tau2 / c2_up, spec.parts.resistor_series, 100.0, 10e6);
   f.r3 = Ohm(Snap(std::max(sum / c2_up - r4, 1e3), spec.parts.resistor_series, 1e3, 10e6));
   f.r4 = Ohm(r4);
@@ -68,7 +78,7 @@ void HandLagLead(const Spec& spec, const CircuitDesign& d, const FrequencyWindow
   // PC2 into R4 puts the comparator's pulses straight onto VCO_IN (R4/(R3 + R4) of the swing):
   // a buffered RC after the readout, at the centre of the window, takes them out.
   const double fc = std::sqrt(w.f_vmax.value() * w.f_emin.value());
-  const double c3 = Snap(1.0 / (2 * kPi * fc * 100e3), cs, 1e-9, 100e-6);
+  const double c3 = SnapCap(spec, "post", 1.0 / (2 * kPi * fc * 100e3), 1e-9, 100e-6);
   f.post.push_back({Ohm(Snap(1.0 / (2 * kPi * fc * c3), spec.parts.resistor_series, 1e3, 10e6)), Farad(c3)});
 }
 

@@ -39,6 +39,26 @@ TEST_CASE("Passives: a capacitor is rated for 1.25 x the highest supply") {
   CHECK(lib.DielectricFor("loop", 10e-6, false, 18.9)->name == "PET film");
 }
 
+TEST_CASE("Passives: a WIMA film capacitor is snapped to E6, the stock series, and C0G to any series") {
+  const PassiveLibrary& lib = PassiveLibrary::Builtin();
+  // WIMA MKS 2 (rev 11.13): "0.01 uF to 10 uF (E12-values on request)" (datasheets/passives.json,
+  // WIMA-E6). An E12 loop capacitor of 8.2 µF rounds up to 10 µF, 1.8 µF down to 1.5 µF.
+  CHECK(lib.StockSeries("loop", 8.2e-6, false, 12.6, ESeries::kE12) == ESeries::kE6);
+  CHECK(lib.SnapCapacitor("loop", 7.9e-6, true, 1e-10, 1e-3, false, 12.6, ESeries::kE12) == Approx(10e-6));
+  CHECK(lib.SnapCapacitor("loop", 1.9e-6, false, 1e-10, 1e-3, false, 12.6, ESeries::kE12) == Approx(1.5e-6));
+  // The spec's series stands where it is coarser already, and for C0G at every step.
+  CHECK(lib.StockSeries("loop", 8.2e-6, false, 12.6, ESeries::kE6) == ESeries::kE6);
+  CHECK(lib.SnapCapacitor("loop", 80e-9, true, 1e-10, 1e-3, false, 12.6, ESeries::kE12) == Approx(82e-9));  // C0G
+  CHECK(lib.SnapCapacitor("timing", 80e-9, true, 1e-10, 1e-3, false, 12.6, ESeries::kE24) == Approx(82e-9));
+  // Across the C0G/film border: 125 nF down lands on 120 nF (PP, an E12 step made to order),
+  // so it goes to E6's 100 nF, which is C0G; up lands on 150 nF, an E6 value.
+  CHECK(lib.SnapCapacitor("post", 125e-9, false, 1e-10, 1e-3, false, 12.6, ESeries::kE12) == Approx(100e-9));
+  CHECK(lib.SnapCapacitor("post", 125e-9, true, 1e-10, 1e-3, false, 12.6, ESeries::kE12) == Approx(150e-9));
+  CHECK(lib.SnapCapacitor("post", 105e-9, true, 1e-10, 1e-3, false, 12.6, ESeries::kE24) == Approx(150e-9));
+  // The range bound is kept in the stock series too.
+  CHECK(lib.SnapCapacitor("loop", 9.5e-6, true, 1e-10, 9e-6, false, 12.6, ESeries::kE12) == Approx(6.8e-6));
+}
+
 TEST_CASE("Passives: a malformed table names the file and the key") {
   CHECK_THROWS_WITH(PassiveLibrary::Parse("bad.json", R"({"kind": "passives"})"), Catch::Contains("datasheets/bad.json"));
   CHECK_THROWS_WITH(PassiveLibrary::Parse("bad.json", R"({"kind": "passives"})"), Catch::Contains("sources: required key is missing"));
