@@ -94,8 +94,7 @@ void OrderResistor(BoardPart& p, double ohm, double tolerance, bool smd) {
 // said on the row, since a distributor fills it only to order.
 std::string ToOrder(double farad, const Dielectric* d) {
   if (d == nullptr || !d->stock_series || std::abs(Nearest(farad, *d->stock_series) / farad - 1.0) < 1e-9) return "";
-  return fmt::format("; not a {} value: made to order only (WIMA sells E12 steps on request)",
-                     ToString(*d->stock_series));
+  return fmt::format("; not in WIMA's standard {} range: an E12 step, on request from WIMA", ToString(*d->stock_series));
 }
 
 void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tolerance, bool smd, const char* why) {
@@ -612,7 +611,7 @@ Board BuildBoard(const DesignResult& r) {
       OrderCapacitor(cx, m.c.value(), lib.DielectricFor("timing", m.c.value(), smd, vmax), s.parts.capacitor_tolerance, smd,
                      "sets a monostable's period: a stable dielectric");
       cx.series = ToString(lib.StockSeries("timing", m.c.value(), smd, vmax,
-                                           ParseESeries(s.parts.capacitor_series).value_or(ESeries::kE12)));
+                                           ParseESeries(s.parts.capacitor_series).value_or(ESeries::kE12)));  // PickRc: stock values only
       cx.rationale = fmt::format("{}: C_X (between U6's Cx and RxCx pins, Cx at VSS)", what);
       b.parts.push_back(cx);
     };

@@ -16,9 +16,13 @@ namespace {
 // The series a capacitor's value was snapped to: the spec's, or its dielectric's stock series
 // where that is coarser (PassiveLibrary::StockSeries).
 std::string CapSeries(const Spec& spec, const char* role, double farad) {
-  const auto wanted = ParseESeries(spec.parts.capacitor_series);
-  if (!wanted) return spec.parts.capacitor_series;
-  return ToString(PassiveLibrary::Builtin().StockSeries(role, farad, spec.parts.smd, spec.SupplyMaxV(), *wanted));
+  const ESeries wanted = ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12);
+  const ESeries stock = PassiveLibrary::Builtin().StockSeries(role, farad, spec.parts.smd, spec.SupplyMaxV(), wanted);
+  // A design read back from a file may hold a film value between the stock steps.
+  if (stock != wanted && std::abs(Nearest(farad, stock) / farad - 1.0) > 1e-9) {
+    return fmt::format("{} (on request)", ToString(wanted));
+  }
+  return ToString(stock);
 }
 
 }  // namespace

@@ -69,8 +69,11 @@ void HandLagLead(const Spec& spec, const CircuitDesign& d, const FrequencyWindow
   const double sum = kd * kv / (wn * wn);
   const double tau2 = std::max((2 * zeta * wn * sum - 1.0) / (kd * kv), 0.01 * sum);
   // R3 + R4 ≤ 100 kΩ: the PC2 3-state leakage (datasheet maximum) then drops < 0.2 V on them.
-  const double c2 = SnapCap(spec, "loop", sum / 100e3, 1e-9, 100e-6);
-  const double c2_up = c2 < sum / 100e3 ? Step(c2, CapSeries(spec, "loop", c2), 1) : c2;
+  // C2 at or above sum/100 kΩ, in the stock series of the value it lands on (100 nF C0G steps
+  // to 120 nF in E12, which is PET film, so on to E6's 150 nF).
+  const double c2_up = PassiveLibrary::Builtin().SnapCapacitor(
+      "loop", sum / 100e3, true, 1e-9, 100e-6, spec.parts.smd, spec.SupplyMaxV(),
+      ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12));
   const double r4 = Snap(tau2 / c2_up, spec.parts.resistor_series, 100.0, 10e6);
   f.r3 = Ohm(Snap(std::max(sum / c2_up - r4, 1e3), spec.parts.resistor_series, 1e3, 10e6));
   f.r4 = Ohm(r4);

@@ -205,3 +205,40 @@ TEST_CASE("reverse-polarity protection: Q1 between J2 and VDD, a zener above 10 
   CHECK(hv.Find("J2")->pins[0].net == "VDD");
   CHECK(hv.Find("J2")->rationale.find("NOT reverse-protected") != std::string::npos);
 }
+
+TEST_CASE("film capacitors are WIMA standard values (E6) and a value between its steps is marked") {
+  // WIMA MKS 2 / MKS 4 / MKP 4: "E12-values on request" (datasheets/passives.json WIMA-E6). The
+  // hobby kit's C3, C30, C31 and its C2 are film; the geared motor's C2 was 8.2 µF before.
+  const auto on_e6 = [](double farad) {
+    const double mantissa = farad / std::pow(10.0, std::floor(std::log10(farad) + 1e-9));
+    for (double v : {1.0, 1.5, 2.2, 3.3, 4.7, 6.8}) {
+      if (std::abs(mantissa / v - 1.0) < 1e-6) return true;
+    }
+    return false;
+  };
+  int film = 0;
+  for (const char* sample : {"hobby-2wd-20slot", "geared-motor-12ppr"}) {
+    for (const BoardPart& p : BuildBoard(test::SampleDesign(sample)).parts) {
+      if (p.dielectric != "PET film" && p.dielectric != "PP film") continue;
+      INFO(sample << " " << p.ref << " " << p.value);
+      ++film;
+      CHECK(on_e6(ParseEngineering(p.value)));
+      CHECK(p.series == "E6");
+      CHECK(p.description.find("on request") == std::string::npos);
+    }
+  }
+  CHECK(film >= 5);
+  // The same board with C2 read back at 8.2 µF (an E12 step): the row says so.
+  DesignResult r = test::SampleDesign("geared-motor-12ppr");
+  r.chosen.snapped.filter.c2 = Farad(8.2e-6);
+  r.components = r.chosen.snapped.Components(r.check.spec);
+  bool seen = false;
+  for (const BoardPart& p : BuildBoard(r).parts) {
+    if (p.ref != "C2") continue;
+    seen = true;
+    CHECK(p.value == "8u2");
+    CHECK(p.series == "E12 (on request)");
+    CHECK(p.description.find("an E12 step, on request from WIMA") != std::string::npos);
+  }
+  CHECK(seen);
+}
