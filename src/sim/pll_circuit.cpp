@@ -71,11 +71,23 @@ double VcoCurve::InputFor(double f_hz) const {
   double lo = 0.0, hi = vdd.value();
   if (f_hz <= FrequencyHz(lo)) return lo;
   if (f_hz >= FrequencyHz(hi)) return hi;
-  for (int i = 0; i < 80 && hi - lo > 1e-12; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (FrequencyHz(mid) < f_hz ? lo : hi) = mid;
+  // Newton on f(V) − f_hz inside a shrinking bracket, bisecting wherever the Newton step would
+  // leave it (below the knee, where the slope vanishes): ~6 law evaluations instead of
+  // bisection's ~44 to the same 1e-12 V. The calibration and the E-series screen invert the law
+  // thousands of times per candidate, which made this the designer's hottest function.
+  double x = 0.5 * (lo + hi);
+  for (int i = 0; i < 100; ++i) {
+    const double r = FrequencyHz(x) - f_hz;
+    if (r == 0.0) return x;
+    (r < 0.0 ? lo : hi) = x;
+    if (hi - lo <= 1e-12) return 0.5 * (lo + hi);
+    const double slope = GainHzPerV(x);
+    double next = slope > 0.0 ? x - r / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) <= 1e-13) return next;
+    x = next;
   }
-  return 0.5 * (lo + hi);
+  return x;
 }
 
 }  // namespace tachopll

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "chips/chip_library.hpp"
 #include "sim/pll_circuit.hpp"
@@ -162,6 +164,34 @@ TEST_CASE("The law saturates at the rails and InputFor inverts it") {
     CHECK(back->value() == Approx(v).margin(1e-6));
   }
   CHECK_FALSE(chip.vco.InputFor(Hertz(1e9), p, vdd).has_value());
+}
+
+TEST_CASE("VcoCurve::InputFor inverts the curve to 1e-10 V: knee, bow, R2 open, rails") {
+  // Round trip V -> f(V) -> V on the chip curves the simulator uses (safeguarded Newton): with and
+  // without R2 (R2 open: the VCO stops below the knee, where the slope vanishes), with a bow of
+  // either sign, at both threshold corners, and clamped to the rails outside the curve's reach.
+  const ChipModel& chip = Cd4046b();
+  for (double r2 : {1e6, std::numeric_limits<double>::infinity()}) {
+    VcoParts p;
+    p.r1 = Ohm(220e3);
+    p.r2 = Ohm(r2);
+    p.c1 = Farad(47e-9);
+    for (double vdd : {5.0, 12.0}) {
+      for (const VcoInstance& inst : {VcoInstance{}, VcoInstance{1.0, chip.threshold_shift_max_v, 0.01},
+                                      VcoInstance{1.1, chip.threshold_shift_min_v, -0.01}}) {
+        const VcoCurve c = VcoCurve::Chip(chip.vco, p, Volt(vdd), inst);
+        for (int k = 1; k < 40; ++k) {
+          const double v = vdd * k / 40.0;
+          const double f = c.FrequencyHz(v);
+          if (c.GainHzPerV(v) * 1e-10 < 1e-12 * f) continue;  // flat below the knee: any V there fits
+          INFO("R2 " << r2 << ", VDD " << vdd << ", V " << v);
+          CHECK(c.InputFor(f) == Approx(v).margin(1e-10));
+        }
+        CHECK(c.InputFor(c.FrequencyHz(vdd) * 1.01) == vdd);
+        CHECK(c.InputFor(0.0) == 0.0);
+      }
+    }
+  }
 }
 
 TEST_CASE("Coefficients between fitted supplies are interpolated") {
