@@ -49,25 +49,31 @@ double Pearson(const std::vector<double>& truth, const std::vector<double>& meas
   return (stt > 0 && smm > 0) ? stm / std::sqrt(stt * smm) : 0.0;
 }
 
-// The mean of (a_i − ma)(b_{i+k} − mb) over the overlap of the two records (a plain sum would
-// favour small shifts).
-double MeanProduct(const std::vector<double>& a, const std::vector<double>& b, double ma, double mb,
-                   long k) {
+// The mean of a_i·b_{i+k} over the overlap of the two records (a plain sum would favour small
+// shifts); a and b are centred already (Centred), so that the loop is a bare dot product.
+double MeanProduct(const std::vector<double>& a, const std::vector<double>& b, long k) {
   const long n = static_cast<long>(std::min(a.size(), b.size()));
+  const long begin = std::max(0L, -k), end = std::min(n, n - k);
+  if (end <= begin) return 0.0;
+  const double* pa = a.data();
+  const double* pb = b.data() + k;
   double s = 0;
-  long count = 0;
-  for (long i = std::max(0L, -k); i < n && i + k < n; ++i) {
-    s += (a[static_cast<size_t>(i)] - ma) * (b[static_cast<size_t>(i + k)] - mb);
-    ++count;
-  }
-  return count ? s / static_cast<double>(count) : 0.0;
+  for (long i = begin; i < end; ++i) s += pa[i] * pb[i];
+  return s / static_cast<double>(end - begin);
+}
+
+// x_i − mean for i < n.
+std::vector<double> Centred(const std::vector<double>& x, size_t n, double mean) {
+  std::vector<double> out(std::min(n, x.size()));
+  for (size_t i = 0; i < out.size(); ++i) out[i] = x[i] - mean;
+  return out;
 }
 
 // The best shift in [lo, hi] stepping by `step`, keeping `best` unless a shift beats it.
-void Scan(const std::vector<double>& a, const std::vector<double>& b, double ma, double mb, long lo,
-          long hi, long step, long& best, double& best_c) {
+void Scan(const std::vector<double>& a, const std::vector<double>& b, long lo, long hi, long step, long& best,
+          double& best_c) {
   for (long k = lo; k <= hi; k += step) {
-    const double ck = MeanProduct(a, b, ma, mb, k);
+    const double ck = MeanProduct(a, b, k);
     if (ck > best_c) {
       best_c = ck;
       best = k;
@@ -93,34 +99,37 @@ std::vector<double> Decimate(const std::vector<double>& x, size_t n, long factor
 // at high sample rates), the coarse stage runs on block means, decimated so that each level
 // costs O(n), and each finer level searches ±2 of its blocks around the coarser best: the whole
 // search stays linear in the record length.
-double LagShift(const std::vector<double>& truth, const std::vector<double>& measured, size_t n,
+double LagShift(const std::vector<double>& truth_raw, const std::vector<double>& measured_raw, size_t n,
                 double mt, double mm, long max_shift) {
+  const std::vector<double> truth = Centred(truth_raw, n, mt), measured = Centred(measured_raw, n, mm);
   long best = 0;
-  double best_c = MeanProduct(truth, measured, mt, mm, 0);
+  double best_c = MeanProduct(truth, measured, 0);
   if (static_cast<double>(n) * static_cast<double>(2 * max_shift + 1) / 4 <= 2e7) {
-    Scan(truth, measured, mt, mm, -max_shift, max_shift, 4, best, best_c);
+    Scan(truth, measured, -max_shift, max_shift, 4, best, best_c);
   } else {
     long factor = 1;
     while (max_shift / factor > 64) factor *= 2;
-    const std::vector<double> ta = Decimate(truth, n, factor), tb = Decimate(measured, n, factor);
+    const std::vector<double> ta = Centred(Decimate(truth_raw, n, factor), n, mt);
+    const std::vector<double> tb = Centred(Decimate(measured_raw, n, factor), n, mm);
     long coarse = 0;
-    double coarse_c = MeanProduct(ta, tb, mt, mm, 0);
-    Scan(ta, tb, mt, mm, -max_shift / factor, max_shift / factor, 1, coarse, coarse_c);
+    double coarse_c = MeanProduct(ta, tb, 0);
+    Scan(ta, tb, -max_shift / factor, max_shift / factor, 1, coarse, coarse_c);
     best = coarse * factor;
     for (long f = factor / 2; f >= 1; f /= 2) {
-      const std::vector<double> a = Decimate(truth, n, f), b = Decimate(measured, n, f);
+      const std::vector<double> a = Centred(Decimate(truth_raw, n, f), n, mt);
+      const std::vector<double> b = Centred(Decimate(measured_raw, n, f), n, mm);
       long k = best / f;
-      double c = MeanProduct(a, b, mt, mm, k);
-      Scan(a, b, mt, mm, std::max(-max_shift / f, k - 2), std::min(max_shift / f, k + 2), 1, k, c);
+      double c = MeanProduct(a, b, k);
+      Scan(a, b, std::max(-max_shift / f, k - 2), std::min(max_shift / f, k + 2), 1, k, c);
       best = k * f;
     }
-    best_c = MeanProduct(truth, measured, mt, mm, best);
+    best_c = MeanProduct(truth, measured, best);
   }
-  Scan(truth, measured, mt, mm, std::max(-max_shift, best - 4), std::min(max_shift, best + 4), 1, best, best_c);
+  Scan(truth, measured, std::max(-max_shift, best - 4), std::min(max_shift, best + 4), 1, best, best_c);
   double shift = static_cast<double>(best);
   if (best > -max_shift && best < max_shift) {
-    const double y0 = MeanProduct(truth, measured, mt, mm, best - 1), y1 = best_c;
-    const double y2 = MeanProduct(truth, measured, mt, mm, best + 1);
+    const double y0 = MeanProduct(truth, measured, best - 1), y1 = best_c;
+    const double y2 = MeanProduct(truth, measured, best + 1);
     const double denom = y0 - 2 * y1 + y2;
     if (denom < 0) shift += 0.5 * (y0 - y2) / denom;
   }
