@@ -56,7 +56,8 @@ class PllRun {
   // The segment from state x_ at t_now in the current drive mode, with the VCO law linearised there.
   void BeginSegment(double t_now, double theta_now);
   void OnVcoEdge(double t_cand);
-  void OnEncoderEdge();
+  // theta_now: θ at the edge's instant on the current segment (the event loop has it already).
+  void OnEncoderEdge(double theta_now);
   void OnSample(double t_sample);
   void MeasureSigRise(double t, double theta);
 
@@ -156,22 +157,16 @@ void PllRun::MeasureSigRise(double t, double theta) {
 }
 
 // An encoder edge sets SIG; a rising one moves PC2 up (and is where slips are counted).
-void PllRun::OnEncoderEdge() {
+void PllRun::OnEncoderEdge(double theta_now) {
   const EncoderEdge& e = edges_[next_edge_++];
   ++result_.events;
   ++result_.encoder_edges;
   sig_ = e.rising;
   if (e.rising) {
-    if (e.t >= count_from_) {
-      double rate = 0.0;
-      MeasureSigRise(e.t, ThetaAt(e.t - t_seg_, rate));
-    }
+    if (e.t >= count_from_) MeasureSigRise(e.t, theta_now);
     if (!pc1_) pfd_ = std::min(pfd_ + 1, 1);
   }
-  if (Drive() != mode_) {
-    double rate = 0.0;
-    Restart(e.t, ThetaAt(e.t - t_seg_, rate));
-  }
+  if (Drive() != mode_) Restart(e.t, theta_now);
 }
 
 // An ADC sample: the state at t_sample, the demodulator offset, quantisation, calibration.
@@ -212,7 +207,9 @@ PllRunResult PllRun::Run() {
     if (theta_cand >= target_ && theta_cand > theta_seg_) {
       OnVcoEdge(t_cand);
     } else if (t_edge <= t_sample && t_edge <= t_end_) {
-      OnEncoderEdge();
+      // t_cand is this edge's instant and the segment has not moved: θ there is theta_cand
+      // (the same evaluation the handler would repeat twice).
+      OnEncoderEdge(theta_cand);
     } else if (t_sample <= t_end_) {
       OnSample(t_sample);
     } else {
