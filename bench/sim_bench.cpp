@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "report/spice_netlist.hpp"
 #include "sim/motor_response.hpp"
@@ -125,11 +126,16 @@ int main(int argc, char** argv) {
   PllRunResult ours = PllSimulator(c.circuit).Run(c.edges, c.options);
   std::ifstream in(run.output_file);
   std::vector<double> t, v;
-  // wrdata with wr_singlescale: time, then v(vin) v(c2) v(out) v(theta) v(vup) v(vdn).
-  double a, b, x, y, z, w, u;
-  while (in >> a >> b >> x >> y >> z >> w >> u) {
-    t.push_back(a);
-    v.push_back(b);
+  // wrdata with wr_singlescale: time, then v(vin) and the other vectors of the netlist's wrdata
+  // line (v(c2) v(out) v(theta) v(vup) v(vdn) v(sig)); only the first two columns are read, so
+  // that a column added to the netlist does not shift them.
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream row(line);
+    double a, b;
+    if (row >> a >> b) {
+      t.push_back(a);
+      v.push_back(b);
+    }
   }
   double worst = 0;
   size_t j = 1;
@@ -140,7 +146,8 @@ int main(int argc, char** argv) {
   }
   fmt::print("ngspice 39, same circuit and edges, max step 1e-5 s (converged): {:.2f} s wall\n",
              ngspice_wall);
-  fmt::print("  agreement with tachopll: max |dV| {:.2f} mV over the 5 s run\n", worst * 1e3);
+  fmt::print("  agreement with tachopll: max |dV| {:.2f} mV over the 5 s run (equal accuracy, within 5 mV: {})\n",
+             worst * 1e3, worst <= 5e-3 && !t.empty() ? "yes" : "NO: the speed ratio below means nothing");
   fmt::print("  tachopll is {:.0f}x faster at equal accuracy (target >= 10000x)\n",
              ngspice_wall / pioneer_seconds);
   return 0;
