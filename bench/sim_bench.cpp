@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
       v.push_back(b);
     }
   }
+  if (t.size() < 2) {
+    fmt::print("ngspice: no trace in {} (see bench.log there)\n", run.output_file);
+    return 1;
+  }
   double worst = 0;
   size_t j = 1;
   for (const PllSample& s : ours.samples) {
@@ -146,8 +150,13 @@ int main(int argc, char** argv) {
   }
   fmt::print("ngspice 39, same circuit and edges, max step 1e-5 s (converged): {:.2f} s wall\n",
              ngspice_wall);
+  const bool agree = worst <= 5e-3;
   fmt::print("  agreement with tachopll: max |dV| {:.2f} mV over the 5 s run (equal accuracy, within 5 mV: {})\n",
-             worst * 1e3, worst <= 5e-3 && !t.empty() ? "yes" : "NO: the speed ratio below means nothing");
+             worst * 1e3, agree ? "yes" : "NO");
+  if (!agree) {
+    fmt::print("  no speed ratio: the two simulators do not agree\n");
+    return 1;
+  }
   fmt::print("  tachopll is {:.0f}x faster at equal accuracy (target >= 10000x)\n",
              ngspice_wall / pioneer_seconds);
   return 0;

@@ -23,12 +23,14 @@ struct WorkEstimate {
   double Seconds(int threads) const;
 };
 
-/// The cost model, fitted to `design` on the samples (bench/design_bench, 2 cores, after the
-/// VCO-law inversion by Newton): events per second and seconds per run on one core. Measured
-/// Pioneer 1.39 s, hobby kit 2.64 s, geared motor 6.45 s, fast AMR 27.4 s; the model says 2.1,
-/// 3.0, 11.4 and 36 s: 1.1 ... 1.8x over, the margin for a slower machine.
-inline constexpr double kEventsPerSecond = 2.0e7;
-inline constexpr double kSecondsPerRun = 1e-4;
+/// The cost model, fitted to `design` on the samples (bench/design_bench): events per second and
+/// seconds per run on one core. Since stop 21's speed-ups it is 1.3 ... 2.8x over the samples'
+/// measured times; it is kept there because the Monte Carlo's exact re-runs near the limit are not
+/// in the estimate (kRerunFraction, work_budget.cpp): refitted to 2e7 events/s and 0.1 ms per run,
+/// it accepted the Pioneer with 1772 holes (4.9 kHz) at ~48 s, which ran 70 s with 963 of its
+/// 1000 builds re-run exactly.
+inline constexpr double kEventsPerSecond = 1.5e7;
+inline constexpr double kSecondsPerRun = 3e-4;
 /// The bound on any one command's simulation on 2 cores (s).
 inline constexpr double kWorkBudgetS = 60.0;
 

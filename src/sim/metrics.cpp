@@ -55,11 +55,12 @@ double MeanProduct(const std::vector<double>& a, const std::vector<double>& b, l
   const long n = static_cast<long>(std::min(a.size(), b.size()));
   const long begin = std::max(0L, -k), end = std::min(n, n - k);
   if (end <= begin) return 0.0;
-  const double* pa = a.data();
-  const double* pb = b.data() + k;
+  const double* pa = a.data() + begin;
+  const double* pb = b.data() + (begin + k);
+  const long count = end - begin;
   double s = 0;
-  for (long i = begin; i < end; ++i) s += pa[i] * pb[i];
-  return s / static_cast<double>(end - begin);
+  for (long i = 0; i < count; ++i) s += pa[i] * pb[i];
+  return s / static_cast<double>(count);
 }
 
 // x_i − mean for i < n.

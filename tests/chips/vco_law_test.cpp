@@ -178,14 +178,15 @@ TEST_CASE("VcoCurve::InputFor inverts the curve to 1e-10 V: knee, bow, R2 open, 
     p.c1 = Farad(47e-9);
     for (double vdd : {5.0, 12.0}) {
       for (const VcoInstance& inst : {VcoInstance{}, VcoInstance{1.0, chip.threshold_shift_max_v, 0.01},
-                                      VcoInstance{1.1, chip.threshold_shift_min_v, -0.01}}) {
+                                      VcoInstance{1.1, chip.threshold_shift_min_v, -0.01},
+                                      VcoInstance{1.0, 0.0, 0.05}, VcoInstance{0.9, 0.0, -0.05}}) {
         const VcoCurve c = VcoCurve::Chip(chip.vco, p, Volt(vdd), inst);
         for (int k = 1; k < 40; ++k) {
           const double v = vdd * k / 40.0;
           const double f = c.FrequencyHz(v);
           if (c.GainHzPerV(v) * 1e-10 < 1e-12 * f) continue;  // flat below the knee: any V there fits
           INFO("R2 " << r2 << ", VDD " << vdd << ", V " << v);
-          CHECK(c.InputFor(f) == Approx(v).margin(1e-10));
+          CHECK(std::abs(c.InputFor(f) - v) <= 1e-10);  // absolute: Approx would add a 1.2e-5 relative epsilon
         }
         CHECK(c.InputFor(c.FrequencyHz(vdd) * 1.01) == vdd);
         CHECK(c.InputFor(0.0) == 0.0);

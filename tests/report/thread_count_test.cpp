@@ -1,7 +1,8 @@
 // Issue 12: "deterministic for a given seed whatever the thread count". The front ends, the
-// topologies, the E-series screen and the Monte Carlo's builds run on threads and store their
-// results by index, so every output of `design` is the same bytes on 1, 2 or 3 threads (3 on a
-// 2-core machine: oversubscribed, the threads finish in another order).
+// topologies, the E-series screen and the Monte Carlo's builds run on threads; ParallelFor gives
+// each thread a fixed set of indices and every result is stored by its index, so the outputs must
+// be the same bytes on any thread count. What this catches: a stage whose result depends on how
+// the work was split (a shared accumulator, a "best so far" read across threads, a data race).
 #include <catch2/catch.hpp>
 
 #include "chips/chip_library.hpp"
@@ -11,30 +12,49 @@
 
 namespace tachopll {
 
-TEST_CASE("design's outputs are the same bytes on 1, 2 and 3 threads") {
-  // The hobby kit tries 1x (PC1 and PC2 topologies) and 2x; 200 builds take the Monte Carlo's
-  // linearised path (at 100 builds and more), whose check builds and re-runs are threaded too.
-  const std::string path = test::SourcePath("designs/hobby-2wd-20slot.json");
-  const Spec spec = LoadSpecFile(path);
-  const nlohmann::json spec_json = nlohmann::json::parse(test::ReadFile(path));
-  std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
-  for (int threads : {1, 2, 3}) {
-    DesignOptions o;
-    o.threads = threads;
-    o.monte_carlo_builds = 200;
-    const DesignResult r = RunDesign(spec, "hobby-2wd-20slot.json", ChipLibrary::Builtin(), o);
-    REQUIRE(r.feasible);
-    outputs.push_back(DesignFiles(r, spec_json, "hobby-2wd-20slot"));
-  }
+namespace {
+
+// Every output of `design` on `threads` threads.
+std::vector<std::pair<std::string, std::string>> Outputs(const Spec& spec, const nlohmann::json& spec_json, int threads) {
+  DesignOptions o;
+  o.threads = threads;
+  o.monte_carlo_builds = 200;
+  const DesignResult r = RunDesign(spec, "hobby-2wd-20slot.json", ChipLibrary::Builtin(), o);
+  REQUIRE(r.feasible);
+  return DesignFiles(r, spec_json, "hobby-2wd-20slot");
+}
+
+void CheckSame(const std::vector<std::vector<std::pair<std::string, std::string>>>& outputs) {
   REQUIRE(outputs[0].size() >= 5);
   for (size_t k = 1; k < outputs.size(); ++k) {
     REQUIRE(outputs[k].size() == outputs[0].size());
     for (size_t i = 0; i < outputs[0].size(); ++i) {
-      INFO("threads " << k + 1 << ", file " << outputs[0][i].first);
+      INFO("run " << k << ", file " << outputs[0][i].first);
       CHECK(outputs[k][i].first == outputs[0][i].first);
       CHECK(outputs[k][i].second == outputs[0][i].second);
     }
   }
+}
+
+}  // namespace
+
+TEST_CASE("design's outputs are the same bytes on 1 to 4 threads") {
+  // 200 builds take the Monte Carlo's linearised path (at 100 builds and more), whose check
+  // builds and re-runs are threaded too.
+  const std::string path = test::SourcePath("designs/hobby-2wd-20slot.json");
+  const Spec spec = LoadSpecFile(path);
+  const nlohmann::json spec_json = nlohmann::json::parse(test::ReadFile(path));
+  // One front end (PC1 and PC2 topologies side by side, the E-series screen on what is left):
+  // 1, 2 and 3 threads split the search three ways.
+  Spec one = spec;
+  one.pll.front_end = FrontEnd::k1x;
+  CheckSame({Outputs(one, spec_json, 1), Outputs(one, spec_json, 2), Outputs(one, spec_json, 3)});
+  // Both front ends (1x and 2x side by side): 1 thread, and 4 (two per front end).
+  std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
+  for (int threads : {1, 4}) {
+    outputs.push_back(Outputs(spec, spec_json, threads));
+  }
+  CheckSame(outputs);
 }
 
 }  // namespace tachopll
