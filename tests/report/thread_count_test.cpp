@@ -5,6 +5,10 @@
 // the work was split (a shared accumulator, a "best so far" read across threads, a data race).
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "chips/chip_library.hpp"
 #include "report/design_files.hpp"
 #include "spec/spec_json.hpp"
@@ -24,16 +28,15 @@ std::vector<std::pair<std::string, std::string>> Outputs(const Spec& spec, const
   return DesignFiles(r, spec_json, "hobby-2wd-20slot");
 }
 
-void CheckSame(const std::vector<std::vector<std::pair<std::string, std::string>>>& outputs) {
-  REQUIRE(outputs[0].size() >= 5);
+// "" when every run's outputs equal the first run's, else the first run and file that differ.
+std::string FirstDifference(const std::vector<std::vector<std::pair<std::string, std::string>>>& outputs) {
   for (size_t k = 1; k < outputs.size(); ++k) {
-    REQUIRE(outputs[k].size() == outputs[0].size());
+    if (outputs[k].size() != outputs[0].size()) return "run " + std::to_string(k) + ": another file count";
     for (size_t i = 0; i < outputs[0].size(); ++i) {
-      INFO("run " << k << ", file " << outputs[0][i].first);
-      CHECK(outputs[k][i].first == outputs[0][i].first);
-      CHECK(outputs[k][i].second == outputs[0][i].second);
+      if (outputs[k][i] != outputs[0][i]) return "run " + std::to_string(k) + ": " + outputs[0][i].first;
     }
   }
+  return "";
 }
 
 }  // namespace
@@ -48,13 +51,16 @@ TEST_CASE("design's outputs are the same bytes on 1 to 4 threads") {
   // 1, 2 and 3 threads split the search three ways.
   Spec one = spec;
   one.pll.front_end = FrontEnd::k1x;
-  CheckSame({Outputs(one, spec_json, 1), Outputs(one, spec_json, 2), Outputs(one, spec_json, 3)});
+  const std::vector<std::vector<std::pair<std::string, std::string>>> split{
+      Outputs(one, spec_json, 1), Outputs(one, spec_json, 2), Outputs(one, spec_json, 3)};
+  CHECK(split[0].size() >= 5);  // design.json, report.md, report.html, bom.csv, netlist.cir, plots
+  CHECK(FirstDifference(split) == "");
   // Both front ends (1x and 2x side by side): 1 thread, and 4 (two per front end).
   std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
   for (int threads : {1, 4}) {
     outputs.push_back(Outputs(spec, spec_json, threads));
   }
-  CheckSame(outputs);
+  CHECK(FirstDifference(outputs) == "");
 }
 
 }  // namespace tachopll
