@@ -122,6 +122,8 @@ double Nearest(double x, ESeries series) {
   return std::log(x / n.below) <= std::log(n.above / x) ? n.below : n.above;
 }
 
+bool InSeries(double x, ESeries series) { return std::abs(Nearest(x, series) / x - 1.0) <= 1e-9; }
+
 double Step(double x, ESeries series, int steps) {
   const std::vector<double>& t = DecadeValues(series);
   const Position p = Locate(Nearest(x, series));

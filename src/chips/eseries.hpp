@@ -30,6 +30,9 @@ ESeriesNeighbours Neighbours(double x, ESeries series);
 /// The series value nearest to `x` on a logarithmic scale (x > 0).
 double Nearest(double x, ESeries series);
 
+/// Whether `x` (> 0) is a value of the series (to 1e-9 relative).
+bool InSeries(double x, ESeries series);
+
 /// The series value `steps` places above (steps > 0) or below (steps < 0) the series value `x`.
 double Step(double x, ESeries series, int steps);
 

@@ -89,14 +89,14 @@ void OrderResistor(BoardPart& p, double ohm, double tolerance, bool smd) {
   p.description = fmt::format("resistor, {}, {}, +/-{:g} ppm/degC", t.name, smd ? "0805" : "0207 axial", t.tempco_ppm);
 }
 
-// A capacitor of the loop or readout: the dielectric the passive table gives its role.
-// A value its series does not stock (a design read back from a file, or a spec asking for it):
-// said on the row, since a distributor fills it only to order.
+// A value its series does not stock (a design read back from a file): said on the row, since
+// WIMA makes it only on request.
 std::string ToOrder(double farad, const Dielectric* d) {
-  if (d == nullptr || !d->stock_series || std::abs(Nearest(farad, *d->stock_series) / farad - 1.0) < 1e-9) return "";
+  if (d == nullptr || !d->stock_series || InSeries(farad, *d->stock_series)) return "";
   return fmt::format("; not in WIMA's standard {} range: an E12 step, on request from WIMA", ToString(*d->stock_series));
 }
 
+// A capacitor of the loop or readout: the dielectric the passive table gives its role.
 void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tolerance, bool smd, const char* why) {
   p.tolerance = Percent(tolerance);
   if (d == nullptr) {

@@ -19,7 +19,7 @@ std::string CapSeries(const Spec& spec, const char* role, double farad) {
   const ESeries wanted = ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12);
   const ESeries stock = PassiveLibrary::Builtin().StockSeries(role, farad, spec.parts.smd, spec.SupplyMaxV(), wanted);
   // A design read back from a file may hold a film value between the stock steps.
-  if (stock != wanted && std::abs(Nearest(farad, stock) / farad - 1.0) > 1e-9) {
+  if (stock != wanted && !InSeries(farad, stock)) {
     return fmt::format("{} (on request)", ToString(wanted));
   }
   return ToString(stock);

@@ -26,7 +26,7 @@ MonostableParts PickRc(double target_s, ESeries rseries, ESeries cseries, double
     if (PassiveLibrary::Builtin().DielectricFor("timing", c, smd, vmax) == nullptr) continue;
     // Only stock values: a WIMA film capacitor at an E12 step is made to order.
     const ESeries stock = PassiveLibrary::Builtin().StockSeries("timing", c, smd, vmax, cseries);
-    if (stock != cseries && std::abs(Nearest(c, stock) / c - 1.0) > 1e-9) continue;
+    if (stock != cseries && !InSeries(c, stock)) continue;
     const double r_needed = std::max(target_s / c, kMinRx);
     if (r_needed > kMaxRx) continue;
     double r = Nearest(r_needed, rseries);

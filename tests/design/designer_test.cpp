@@ -32,10 +32,7 @@ const DesignResult& Pioneer() {
   return r;
 }
 
-bool InSeries(double value, const std::string& series) {
-  const ESeries s = *ParseESeries(series);
-  return std::abs(Nearest(value, s) / value - 1.0) < 1e-9;
-}
+bool InSeries(double value, const std::string& series) { return tachopll::InSeries(value, *ParseESeries(series)); }
 
 }  // namespace
 

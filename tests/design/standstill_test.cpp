@@ -24,8 +24,6 @@ Fixture Load(const std::string& sample) {
   return f;
 }
 
-bool InSeries(double x, ESeries series) { return std::abs(Nearest(x, series) / x - 1) < 1e-9; }
-
 }  // namespace
 
 TEST_CASE("Standstill detector on the Pioneer: the timeout clears the slowest interval and the stop run meets issue 14's limits") {
