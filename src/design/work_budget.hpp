@@ -24,10 +24,10 @@ struct WorkEstimate {
 };
 
 /// The cost model, fitted to `design` on the samples (bench/design_bench): events per second and
-/// seconds per run on one core. Since stop 21's speed-ups it is 1.3 ... 2.8x over the samples'
+/// seconds per run on one core. Since stop 21's speed-ups it is 1.8 ... 2.8x over the samples'
 /// measured times; it is kept there because the Monte Carlo's exact re-runs near the limit are not
 /// in the estimate (kRerunFraction, work_budget.cpp): refitted to 2e7 events/s and 0.1 ms per run,
-/// it accepted the Pioneer with 1772 holes (4.9 kHz) at ~48 s, which ran 70 s with 963 of its
+/// it accepted the Pioneer with 1772 holes (4.9 kHz) at 47 s, which ran 70 s with 963 of its
 /// 1000 builds re-run exactly.
 inline constexpr double kEventsPerSecond = 1.5e7;
 inline constexpr double kSecondsPerRun = 3e-4;
