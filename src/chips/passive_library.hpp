@@ -22,7 +22,7 @@ struct Dielectric {
   double rating_v{0.0};        ///< the lowest DC voltage rating the series is sold at, V
   double insulation_s{0.0};    ///< the guaranteed minimum R_is·C, s: the leakage is C·V/this
   double dc_bias_loss{0.0};    ///< relative capacitance lost at the rated voltage
-  /// The coarsest series its maker stocks (WIMA film: E6, E12 to order); nullopt: any series.
+  /// The series of its maker's standard range (WIMA film: E6, E12 on request); nullopt: any series.
   std::optional<ESeries> stock_series;
   std::string source;
 };
@@ -58,7 +58,7 @@ class PassiveLibrary {
   const Dielectric* DielectricFor(const std::string& role, double farad, bool smd, double vdd_max) const;
   /// The series a capacitor of `role` near `farad` is snapped to: `wanted` (the spec's
   /// capacitor_series), or the dielectric's stock series where that is coarser (WIMA film: E6),
-  /// so that every value the design names is sold from stock.
+  /// so that every value the design names is in its maker's standard range.
   ESeries StockSeries(const std::string& role, double farad, bool smd, double vdd_max, ESeries wanted) const;
   /// x rounded down (or up) to the stock series of the value it lands on (StockSeries), inside
   /// [lo, hi]: first in `wanted`; where that value's dielectric is stocked in a coarser series,
