@@ -246,13 +246,15 @@ void DrawFrontEnd(Canvas& c, const Board& b) {
   const double gx = 190;  // the first Schmitt inverters
   c.Wire(70, row, 100, row);
   EncoderInput(c, b, "R21", "R22", row, true);
-  if (quad) c.Wire(70, pin_y["ENC_B"], 80, pin_y["ENC_B"]);  // B runs down to its own row
-  if (!quad && pin_y.count("ENC_B")) {
-    // B only feeds the direction flip-flop: its conditioning is drawn with the detector, by name.
-    c.Wire(70, pin_y["ENC_B"], 84, pin_y["ENC_B"]);
-    c.Label(84, pin_y["ENC_B"], "ENC_B", true);
+  // Every other pin of J1 (B, the encoder's supply, the LED pins) leaves on a stub ending in its
+  // net's label: B's conditioning is drawn on its own row (or with the detector), joined by name,
+  // so that no wire runs down past the supply pins.
+  for (size_t i = 0; i < j1->pins.size(); ++i) {
+    const std::string& net = j1->pins[i].net;
+    if (net == "ENC_A") continue;
+    c.Wire(70, pin_y[net], 84, pin_y[net]);
+    c.Label(84, pin_y[net], net, true);
   }
-  // J1's VDD, GND and LED pins carry those nets by name (the pin text says so): no stub drawn.
   // A slot sensor's LED resistors hang below J1, from VDD to the LED_A (LED_B) label.
   double lx = 40;
   for (const char* ref : {"R26", "R27"}) {
@@ -271,6 +273,9 @@ void DrawFrontEnd(Canvas& c, const Board& b) {
   GatePins(c, b, "U5", {{"1A", row}}, gx, "1Y", gx + 36, row);
   c.Text(gx + 15, row - 14, "U5A", 10, "middle", true);
   c.Text(gx + 15, row - 40, u5, 9, "middle");
+  // The squared A's net by name under its wire: the direction flip-flop (U7) clocks on it.
+  if (const std::string a_sq = NetOf(b, "U5", "1Y"); !a_sq.empty())
+    c.Text(gx + 39, row + 10, a_sq, 8, "start", false, "#1f4e99");
   double out_x = 0;  // where the front end's output leaves on y = 360
   if (!doubler) {
     // 1×: U5B inverts it back.
@@ -284,8 +289,10 @@ void DrawFrontEnd(Canvas& c, const Board& b) {
     double src_x = gx + 65, src_y = row;
     if (quad) {
       // B: through R23 and R24 to U5D; U4A makes A xor B, the doubler's source.
-      const double yb = 430;
-      c.Path({{80, pin_y["ENC_B"]}, {80, yb}, {100, yb}});
+      // B's row: below J1's last pin, and below a slot sensor's LED resistors (y 500 ... 590) where drawn.
+      const double yb = b.Find("R26") != nullptr ? 620.0 : std::max(430.0, jy + 40 + 20.0 * static_cast<double>(j1->pins.size()));
+      c.Wire(84, yb, 100, yb);
+      c.Label(84, yb, "ENC_B", false);
       EncoderInput(c, b, "R23", "R24", yb, false);
       c.Gate(gx, yb - 9, 18, "1", true);
       GatePins(c, b, "U5", {{"4A", yb}}, gx, "4Y", gx + 36, yb);
@@ -686,6 +693,10 @@ SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   for (size_t i = 0; i < j3->pins.size(); ++i) {
     const double y = jy + 20 + 20.0 * static_cast<double>(i);
     c.Text(jx + 6, y + 4, fmt::format("{} {}", j3->pins[i].number, j3->pins[i].net), 9);
+    // Pin 1 (the reading) is wired from R20; the others (GND, VADC, MOVING, DIR) by their labels.
+    if (i == 0) continue;
+    c.Wire(jx + 56, y, jx + 70, y);
+    c.Label(jx + 70, y, j3->pins[i].net, true);
   }
 
   // Bottom: supply connector, bulk and decoupling, each between VDD (VADC) and ground.
