@@ -9,23 +9,68 @@
 
 namespace tachopll {
 
+namespace {
+
+// The total R1 (fixed part + trimmer setting) at which `d`'s VCO, with its C1 scaled by
+// `c1_factor` and the chip `instance` at supply `vdd`, runs at target_hz with VCO_IN = target_v:
+// bisection on log R1 (f falls as R1 rises), as TrimmedR1 (variation.cpp) sets a built board.
+double R1ForTarget(const CircuitDesign& d, double c1_factor, const VcoInstance& instance, Volt vdd, double target_v,
+                   double target_hz) {
+  CircuitDesign t = d;
+  t.trim = VcoTrim{};
+  t.vco.c1 = d.vco.c1 * c1_factor;
+  t.chip_instance = instance;
+  t.vdd = vdd;
+  double lo = std::log(d.vco.r1.value() / 8.0), hi = std::log(d.vco.r1.value() * 8.0);
+  for (int i = 0; i < 48; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    t.vco.r1 = Ohm(std::exp(mid));
+    (t.Vco().FrequencyHz(target_v) > target_hz ? lo : hi) = mid;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+
+}  // namespace
+
 VcoTrim TrimFor(const DesignContext& c, const CircuitDesign& d) {
   VcoTrim t;
   if (!c.trimmed) return t;
   const double rtol = c.spec.parts.resistor_tolerance, ctol = c.spec.parts.capacitor_tolerance;
   const TrimmerModel& pot = PassiveLibrary::Builtin().Trimmer();
-  const double r1 = d.vco.r1.value();
-  const double low = r1 * (1 - c.chip.spread_slow) / (1 + ctol) * 0.98;
-  const double high = r1 * (1 + c.chip.spread_fast) / (1 - ctol) * 1.02;
+  t.target_hz = c.w.f_emax;
+  CircuitDesign nominal = d;
+  nominal.trim = VcoTrim{};
+  t.target_v = Volt(nominal.Vco().InputFor(c.w.f_emax.value()));
+  // The span RV1 must cover: the total R1 that puts f_emax at target_v on every board the
+  // trim must reach at bring-up: the chip's spread, C1's tolerance, and also the threshold,
+  // the bow and the supply (each moves the R1 a given frequency needs at a fixed VCO_IN;
+  // scaling by the spread and C1 alone left a slow chip with a low threshold out of reach).
+  // f is monotone in the spread and C1, so their two extremes bound it; the other three are
+  // tried at both ends. A 2 % margin covers what the law does not (its fit residual).
+  const VcoConditions& k = c.vco_conditions;
+  double low = 1e300, high = 0.0;
+  for (const bool slow : {true, false}) {
+    for (double shift : {k.threshold_shift_min_v, k.threshold_shift_max_v}) {
+      for (double bow : {-k.bow, k.bow}) {
+        for (Volt vdd : {k.vdd_low, k.vdd_high}) {
+          VcoInstance chip = d.chip_instance;
+          chip.scale *= slow ? 1 - c.chip.spread_slow : 1 + c.chip.spread_fast;
+          chip.threshold_shift_v += shift;
+          chip.bow += bow;
+          const double r = R1ForTarget(d, slow ? 1 + ctol : 1 - ctol, chip, vdd, t.target_v.value(), t.target_hz.value());
+          low = std::min(low, r);
+          high = std::max(high, r);
+        }
+      }
+    }
+  }
+  low *= 0.98;
+  high *= 1.02;
   t.fixed = Ohm(std::max(Neighbours(low / (1 + rtol), c.rseries).below, c.chip.r1.min));
   const double needed = (high - t.fixed.value() * (1 - rtol)) / (1 - pot.tolerance);
   const auto it = std::find_if(pot.values_ohm.begin(), pot.values_ohm.end(), [&](double v) { return v >= needed; });
   t.pot = Ohm(it != pot.values_ohm.end() ? *it : pot.values_ohm.back());
   t.pot_needed = Ohm(needed);
-  t.target_hz = c.w.f_emax;
-  CircuitDesign nominal = d;
-  nominal.trim = VcoTrim{};
-  t.target_v = Volt(nominal.Vco().InputFor(c.w.f_emax.value()));
   return t;
 }
 

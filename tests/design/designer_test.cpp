@@ -12,7 +12,9 @@
 #include "design/requirements.hpp"
 #include "design/search_space.hpp"
 #include "chips/passive_library.hpp"
+#include "design/variation.hpp"
 #include "design/vco_range.hpp"
+#include "sample_design.hpp"
 #include "test_support.hpp"
 #include "design/topology_search.hpp"
 #include "window/frequency_window.hpp"
@@ -310,6 +312,57 @@ TEST_CASE("front ends: auto tries 1x, 2x and 4x on a two-channel disc and builds
   CHECK(chosen == 1);
   for (const FrontEndOption& f : r.front_ends) {
     if (f.feasible) CHECK(r.chosen.cost <= f.cost);
+  }
+}
+
+}  // namespace tachopll
+
+namespace tachopll {
+
+// The trim reaches every board: at each corner of the chip's spread (CD4046B ±29 %), C1's
+// tolerance, the threshold shift (cd4046b.json: V_t 0.35 V ± 0.35 V), the bow and the supply's
+// tolerance, with R1 and RV1 at the ends of their tolerances that shorten RV1's reach, the
+// bring-up (AtCalibration: RV1 set until f_emax sits at target_v) lands exactly on the target;
+// a clamped trimmer would leave the VCO off it. The hobby kit's 240 kΩ R1 (sized by the spread
+// and C1 alone) missed the slow chip with a low threshold at 5 V by about 2 kΩ.
+TEST_CASE("the trimmer reaches f_emax at target_v on every corner of the bring-up") {
+  for (const char* sample : {"hobby-2wd-20slot", "pioneer-2dx"}) {
+    const DesignResult& r = test::SampleDesign(sample);
+    const CircuitDesign& d = r.chosen.snapped;
+    const Spec& s = r.check.spec;
+    REQUIRE(d.trim.present());
+    const ChipModel& chip = *d.chip;
+    const VcoConditions k = ConditionsFor(s, chip, true);
+    const double rtol = s.parts.resistor_tolerance, ctol = s.parts.capacitor_tolerance;
+    const double ptol = PassiveLibrary::Builtin().Trimmer().tolerance;
+    int corners = 0;
+    for (const double spread : {1 - chip.spread_slow, 1 + chip.spread_fast}) {
+      for (const double c1 : {1 - ctol, 1 + ctol}) {
+        for (const double shift : {k.threshold_shift_min_v, k.threshold_shift_max_v}) {
+          for (const double bow : {-k.bow, k.bow}) {
+            for (const double supply : {1 - s.pll.supply_tolerance, 1 + s.pll.supply_tolerance}) {
+              // A slow board needs a small R1 (R1 high, the trimmer's travel useless), a fast one
+              // a large R1 (R1 low, RV1 short).
+              const bool slow = spread < 1;
+              BuildVariation v;
+              v.chip_spread = spread;
+              v.threshold_shift_v = shift;
+              v.bow = bow;
+              v.supply = supply;
+              v.parts["C1"].factor = c1;
+              v.parts["R1"].factor = slow ? 1 + rtol : 1 - rtol;
+              v.parts["RV1"].factor = 1 - ptol;
+              const CircuitDesign b = AtCalibration(d, v);
+              INFO(sample << ": spread " << spread << ", C1 x" << c1 << ", shift " << shift << " V, bow " << bow
+                          << ", VDD x" << supply << ": R1 total " << b.vco.r1.value());
+              CHECK(b.Vco().FrequencyHz(d.trim.target_v.value()) == Approx(d.trim.target_hz.value()).epsilon(1e-6));
+              ++corners;
+            }
+          }
+        }
+      }
+    }
+    CHECK(corners == 32);
   }
 }
 
