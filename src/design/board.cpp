@@ -623,8 +623,10 @@ Board BuildBoard(const DesignResult& r) {
       b.parts.push_back(por_c);
       BoardPart por_r = TwoPin("R34", "1M", "U7_POR", "GND");
       OrderResistor(por_r, 1e6, s.parts.resistor_tolerance, smd);
-      por_r.rationale = "U7's power-on reset with C32 (10 ms); at power-down C32 pulls pin 4 below VSS into its clamp "
-                        "diode, C·dV/dt (about 0.1 mA for 12 V in 1 ms)";
+      // A supply that falls from its highest value in 1 ms drives C·dV/dt through the clamp diode.
+      por_r.rationale = fmt::format("U7's power-on reset with C32 (10 ms); at power-down C32 pulls pin 4 below VSS "
+                                    "into its clamp diode, C·dV/dt (about {} for {:.3g} V in 1 ms)",
+                                    FormatSi(10e-9 * s.SupplyMaxV() / 1e-3, "A"), s.SupplyMaxV());
       b.parts.push_back(por_r);
     }
     timing("R30", "C30", ss.timeout, "SS_TA", "standstill timeout T_a");
@@ -686,17 +688,19 @@ Board BuildBoard(const DesignResult& r) {
   }
 
   // Connectors and test points.
+  // J1's first pins are the same on every board (A, then the sensor's supply and ground); B and
+  // its LED come last, so that a one-channel harness fits a two-channel board's first pins.
   std::vector<std::string> enc{"ENC_A"};
-  if (two_channels) enc.push_back("ENC_B");
   if (sensor.slot) {
-    enc.push_back("LED_A");
+    enc.insert(enc.end(), {"LED_A", "GND"});
+    if (two_channels) enc.push_back("ENC_B");
     if (two_channels && s.encoder.sensor.emitters == 2) enc.push_back("LED_B");
-    enc.push_back("GND");
     Connector(b, "J1", enc, false,
               "slot sensor: phototransistor collector(s) to ENC_A (ENC_B), IR LED anode(s) to LED_A (LED_B), LED "
               "cathode(s) and emitter(s) to GND");
   } else {
     enc.insert(enc.end(), {"VDD", "GND"});
+    if (two_channels) enc.push_back("ENC_B");
     Connector(b, "J1", enc, false,
               fmt::format("encoder: A (and B) in, its supply out at VDD ({:g} V): the encoder must run from VDD and "
                           "swing 0 ... VDD (an open-collector output does, with R21); a 5 V push-pull encoder on a "
@@ -734,7 +738,8 @@ Board BuildBoard(const DesignResult& r) {
     q.voltage = "20V";
     q.description = smd ? "P-MOSFET, -20 V, 65 mOhm, SOT-23"
                         : "P-MOSFET, -20 V, 65 mOhm, SOT-23: the one surface-mount part of this through-hole board "
-                          "(hand-solder it first; the TO-92 P-MOSFETs are not specified on at 3 V)";
+                          "(hand-solder it first): one part for every supply tachopll designs for, down to 3 V, "
+                          "where the TO-92 P-MOSFETs are not specified on";
     q.rationale = fmt::format("reverse-polarity protection: drain to J2, source to VDD, gate to GND through R25; drop "
                               "<= 135 mOhm x I (<= 7 mV at 50 mA, encoder included); V_GS = -{:.3g} V at the highest "
                               "supply{}",

@@ -5,6 +5,7 @@
 #include "design/calibration.hpp"
 #include "design/monte_carlo.hpp"
 #include "design/variation.hpp"
+#include "design/vco_range.hpp"
 
 namespace tachopll {
 
@@ -31,11 +32,20 @@ BringUpBands ComputeBringUpBands(const Spec& s, const CircuitDesign& d, const Fr
     }
   };
   reading(d, b.vco_in_min, b.vco_in_max, b.adc_min, b.adc_max, true);
+  // A technician sets RV1 to within the trim's tolerance (the procedure's ± mV at target_v, a
+  // frequency error of trim_residual): each build is read at both ends of it, so that the band
+  // at the trimmed frequency is that tolerance, not the model's exact setting.
+  const double residual = d.trim.present() ? ConditionsFor(s, *d.chip, true).trim_residual : 0.0;
   for (int i = 0; i < builds; ++i) {
     BuildVariation v = DrawBuild(s, d, seed, i);
     // On the bench: the board at the calibration temperature, trimmed as the procedure trims it.
     v.temperature_c = s.environment.calibration_c;
-    reading(AtCalibration(d, v), b.vco_in_min, b.vco_in_max, b.adc_min, b.adc_max, false);
+    const CircuitDesign board = AtCalibration(d, v);
+    for (const double set : {1.0 - residual, 1.0 + residual}) {
+      CircuitDesign t = board;
+      t.vco.r1 = board.vco.r1 * set;
+      reading(t, b.vco_in_min, b.vco_in_max, b.adc_min, b.adc_max, false);
+    }
   }
   return b;
 }

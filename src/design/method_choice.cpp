@@ -92,7 +92,10 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
       r.parts = p == pll_parts.end() ? 0 : p->second;
       r.ics = c == pll_ics.end() ? 0 : c->second;
       r.cost_class = "analog board";
-      r.needs = "an ADC channel, a logic input for MOVING, an edge input below the lowest speed";
+      // A two-channel encoder's board also makes DIR (design/direction.hpp): one more logic input.
+      r.needs = spec.encoder.channels == 2
+                    ? "an ADC channel, logic inputs for MOVING and DIR, an edge input below the lowest speed"
+                    : "an ADC channel, a logic input for MOVING, an edge input below the lowest speed";
       continue;
     }
     r.parts = kCaptureParts;

@@ -282,7 +282,7 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
     }
     fidelity.bound = std::max(kMinBound, kBoundSafety * fidelity.max_margin_difference);
     if (fidelity.bound > kMaxBound) {
-      all_exact(fmt::format("the linearised model disagreed by {:.2f} in margin on its check builds", fidelity.max_margin_difference));
+      all_exact(fmt::format("the linearised model disagreed by {:.2f} in requirement margin (the fraction of a limit left, e.g. 1 − RMSE/max_error) on its check builds", fidelity.max_margin_difference));
     } else {
       std::vector<int> rerun;
       for (int i = 0; i < builds; ++i) {

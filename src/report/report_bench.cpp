@@ -65,23 +65,30 @@ std::string BringUpChecks(const DesignResult& r) {
   md += fmt::format(
       "Checks at bring-up{}: open JP1 and feed the generator into TP4 (pin 14; 0 … {:g} V square wave). Expected: "
       "the nominal board, and in brackets the range of {} Monte Carlo builds at {} °C (every part at its tolerance, "
-      "the chip's spread, knee and bow, the supply; trimmed as above). A reading outside the range is a wrong part "
+      "the chip's spread, knee and bow, the supply{}). A reading outside the range is a wrong part "
       "or a wiring fault.\n\n"
       "| generator on pin 14 | pin 4 (counter) | pin 1 (scope) | pin 13 (scope) | VCO_IN, pin 9 (DMM) | ADC pin, J3 (DMM) |\n"
       "|---|---|---|---|---|---|\n",
       r.chosen.snapped.trim.present() ? ", after the trim" : " (no trimmer: right after power-up)", s.pll.supply.value(),
-      b.builds, s.environment.calibration_c);
+      b.builds, s.environment.calibration_c,
+      r.chosen.snapped.trim.present() ? "; RV1 set to anywhere within the trim's tolerance above" : "");
   const char* lock = "high, short low pulses at the edges (locked)";
   const char* pc = "3-state, short pulses at SIG's rising edges";
   md += fmt::format("| {} (lowest speed) | {} | {} | {} | {} | {} |\n", FormatSi(b.f_min_hz, "Hz"),
                     FormatSi(b.f_min_hz, "Hz"), lock, pc, band(b.vco_in_min), band(b.adc_min));
   md += fmt::format("| {} (top speed) | {} | {} | {} | {} | {} |\n\n", FormatSi(b.f_max_hz, "Hz"),
                     FormatSi(b.f_max_hz, "Hz"), lock, pc, band(b.vco_in_max), band(b.adc_max));
+  // A reference error scales the ADC's code: the calibration's speed at the code the board gives
+  // at each end of the range, read against a reference 1 % low (the code 1 % high). The reading's
+  // offset (VCO_IN at zero speed is not 0 V) makes it more than 1 % of the speed.
+  const CircuitDesign& d = r.chosen.snapped;
+  auto ref_error = [&](MetresPerSecond u) { return d.calibration.Speed(1.01 * LockedReadoutVoltage(s, d, u)) - u.value(); };
   md += fmt::format(
       "The ADC reads the voltage against its own reference: keep that reference as steady as the reading must be "
-      "(a 1 % reference error is 1 % of the reading, {:.4f} m/s at {} m/s), or calibrate against it. Close JP1 "
-      "afterwards.\n\n",
-      0.01 * s.motion.max_speed.value(), s.motion.max_speed.value());
+      "(a reference 1 % low reads {:+.4f} m/s at {} m/s and {:+.4f} m/s at {} m/s: more than 1 % of the speed, "
+      "since the reading does not start at 0 V), or calibrate against it. Close JP1 afterwards.\n\n",
+      ref_error(s.motion.max_speed), s.motion.max_speed.value(), ref_error(s.motion.min_speed),
+      s.motion.min_speed.value());
   if (r.standstill.present) {
     const StandstillDesign& ss = r.standstill;
     md += fmt::format(
@@ -138,10 +145,25 @@ std::string OperatingPointSection(const DesignResult& r) {
                     s.pll.supply > s.adc.vref ? "; the readout divider scales VCO_IN into it and the output buffer, "
                                                 "on the ADC's supply, cannot drive past its rail"
                                               : "");
+  // Over-speed (a wheel spinning free off the ground, a slope): the nominal board follows up to
+  // the VCO's top, VCO_IN at VDD; faster, PC2 holds VCO_IN at VDD and the reading stops rising.
+  {
+    const VcoCurve vco = d.Vco();
+    const double per_hz = s.motion.max_speed.value() / r.check.window.f_emax.value();  // m/s per SIG Hz
+    const double at_usable = vco.FrequencyHz(hi) * per_hz, at_top = vco.FrequencyHz(d.vdd.value()) * per_hz;
+    md += fmt::format(
+        "Above the top speed (a wheel spinning free off the ground, a slope): the nominal board's VCO_IN leaves the "
+        "usable range ({:.2f} V) at {:.3g} m/s and reaches VDD at {:.3g} m/s; faster, the VCO cannot follow, PC2 "
+        "holds VCO_IN at VDD and the ADC reads {:.2f} V. Readings above the calibration's top point ({:g} m/s) are "
+        "extrapolated outside the datasheet's range: take them as \"at least {:g} m/s\".\n\n",
+        hi, at_usable, at_top, LockedReadoutVoltage(s, d, MetresPerSecond(1e3)), s.motion.max_speed.value(),
+        s.motion.max_speed.value());
+  }
   md += PowerUpCheck(r);
   if (!d.trim.present()) return md + BringUpChecks(r);
-  // The trimmer's setting resolution leaves trim_residual of f: ΔV = residual·(V − V_t).
-  const double vt = d.chip->vco.CoefficientsAt(d.vdd).threshold.value();
+  // The trimmer's setting resolution leaves trim_residual of f: ΔV = residual·(V − V_t), the
+  // largest at the lowest threshold a chip may have (the bring-up table's band uses the same).
+  const double vt = d.chip->vco.CoefficientsAt(d.vdd).threshold.value() + cond.threshold_shift_min_v;
   const double dv = cond.trim_residual * std::max(d.trim.target_v.value() - vt, 0.1);
   const double preset = d.vco.r1.value() - d.trim.fixed.value();
   double k = 1.0;
@@ -149,8 +171,8 @@ std::string OperatingPointSection(const DesignResult& r) {
   md += fmt::format(
       "Bring-up, before the calibration (RV1 takes out the {}'s ±{:.0f} % part-to-part spread and the R1 and C1 "
       "tolerances):\n\n"
-      "1. RV1 is wired as a rheostat (wiper to one end) in series with R1: preset it to {} between its pins "
-      "(the nominal chip's setting), with the power off.\n"
+      "1. RV1 is wired as a rheostat in series with R1 (its wiper, pin 2, tied to pin 3 and ground on the board): "
+      "with the power off, preset it to {} measured from pin 1 to pin 2 (the nominal chip's setting).\n"
       "2. Power the board at {:g} V from a regulator (as in the power-up check above). Open JP1 (it joins {} to pin 14) and feed a {:.5g} Hz square "
       "wave into TP4 (pin 14): 0 to {:g} V DC-coupled (the 4000B reads ≤ 30 % of VDD as 0 and ≥ 70 % as 1), or through a "
       "1 µF film capacitor at 1.1 V p-p or more (pin 14's self-biasing amplifier; onsemi's worst sensitivity at "

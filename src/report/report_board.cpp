@@ -34,6 +34,16 @@ std::string OpAmpTable(const OpAmpChoice& c) {
   return md;
 }
 
+// The number of J3's pin on `net` ("?" where it has none).
+std::string J3Pin(const Board& b, const std::string& net) {
+  if (const BoardPart* j3 = b.Find("J3")) {
+    for (const BoardPin& p : j3->pins) {
+      if (p.net == net) return p.number;
+    }
+  }
+  return "?";
+}
+
 }  // namespace
 
 std::string BoardSection(const DesignResult& r) {
@@ -53,9 +63,18 @@ std::string BoardSection(const DesignResult& r) {
                       "(the BOM's rationale column gives the currents and the edge time).",
                       led->ref, led->value, "R21", b.Find("R21")->value);
   }
+  if (b.Find("U4") != nullptr) {
+    md += fmt::format(" U4 ({}) with {}U5's spare inverters makes the front end's pulses (section SIG front end).",
+                      b.Find("U4")->mpn, b.Find("R10") != nullptr ? "R10, C10 and " : "");
+  }
   if (b.Find("U6") != nullptr) {
-    md += " U6 (CD4538B), U7 (CD4013B), D2–D4 and R32 make MOVING for the host (section Standstill and restart); J3 "
-          "carries it with the reading, ground and the host's logic supply VADC.";
+    const bool dir = b.Find("D5") != nullptr;
+    md += fmt::format(" U6 (CD4538B), U7 (CD4013B), D2–D4 and R32 make MOVING for the host (section Standstill and "
+                      "restart){}; J3 carries {} with the reading, ground and the host's logic supply VADC.",
+                      dir ? "; U7's second flip-flop, clocked by A and reading B, makes DIR through D5, pulled up to "
+                            "VADC by R33"
+                          : "",
+                      dir ? fmt::format("MOVING (pin {}) and DIR (pin {})", J3Pin(b, "MOVING"), J3Pin(b, "DIR")) : "it");
   }
   md += " The same board is in design.kicad_sch (KiCad 6 schematic: stock symbols, a net label on every pin) and "
         "design.net (KiCad netlist). The drawing keeps its size (scroll sideways).\n\n"

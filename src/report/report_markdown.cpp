@@ -207,13 +207,14 @@ std::string ToleranceSection(const DesignResult& r) {
   std::string failures;
   for (const auto& [why, n] : mc.failures) failures += fmt::format("{}{} {}", failures.empty() ? "" : ", ", n, why);
   md += fmt::format("{} Monte Carlo builds, each drawn at random: resistors and capacitors uniform in their tolerance "
-                    "and tempco (by dielectric), {}, its threshold {:+.2f} … {:+.2f} V, bow and tempco in the "
+                    "and tempco (by dielectric), {}, its threshold shifted {:+.2f} … {:+.2f} V from its nominal {:.2f} V, bow and tempco in the "
                     "datasheet's range, supply ±{:g} %, PC2 leakage up to the datasheet maximum, a disc of its own "
                     "(hole errors drawn afresh), the temperature uniform in {} … {} °C. Each build is brought up "
                     "and calibrated at {} °C with the design's {}-point calibration, then run on the design profiles "
                     "at its temperature.\n\nYield **{:.1f} %** ({} of {} meet every requirement{}), worst RMSE {:.4g} "
                     "m/s, 95th percentile {:.4g} m/s, worst lag {:.3g} s, {} builds out of lock.\n\n",
                     mc.builds, chip, d.chip->threshold_shift_min_v, d.chip->threshold_shift_max_v,
+                    d.chip->vco.CoefficientsAt(d.vdd).threshold.value(),
                     100 * s.pll.supply_tolerance, s.environment.temperature_min_c, s.environment.temperature_max_c,
                     s.environment.calibration_c, CalibrationPointCount(d.calibration), 100 * mc.yield, mc.passed,
                     mc.builds, failures.empty() ? "" : "; failures: " + failures, mc.worst_rmse_m_s, mc.p95_rmse_m_s,

@@ -119,7 +119,8 @@ TEST_CASE("design.kicad_sch reads back with every pin on its net, on 1x, 2x and 
   const Sheet slot_sheet = Read(slot, "slot");
   CheckSheet(slot, slot_sheet);
   CHECK(slot_sheet.net_of.at("R27.2") == "LED_B");
-  CHECK(slot_sheet.net_of.at("J1.4") == "LED_B");
+  CHECK(slot_sheet.net_of.at("J1.4") == "ENC_B");  // B and its LED after A, LED_A, GND
+  CHECK(slot_sheet.net_of.at("J1.5") == "LED_B");
   // The front end is in the file: the 1x hobby kit has no XOR; the Pioneer's 2x joins U4 pin 3
   // (the XOR's output) to SIG_FE.
   const Sheet hobby = Read(BuildBoard(test::SampleDesign("hobby-2wd-20slot")), "hobby");

@@ -96,9 +96,13 @@ TEST_CASE("a slot sensor's board draws its LED resistors and J1's LED pins, legi
   REQUIRE(b.Find("R27") != nullptr);
   CHECK(b.Find("R27")->pins[1].net == "LED_B");
   const BoardPart* j1 = b.Find("J1");
+  // A, its LED and ground first (a one-channel harness's pins), then B and its LED.
   REQUIRE(j1->pins.size() == 5);
-  CHECK(j1->pins[2].net == "LED_A");
-  CHECK(j1->pins[3].net == "LED_B");
+  CHECK(j1->pins[0].net == "ENC_A");
+  CHECK(j1->pins[1].net == "LED_A");
+  CHECK(j1->pins[2].net == "GND");
+  CHECK(j1->pins[3].net == "ENC_B");
+  CHECK(j1->pins[4].net == "LED_B");
   const SchematicDrawing d = DrawSchematic(b, "slot 4x");
   CheckLegible(b, d);
 }
