@@ -38,6 +38,27 @@ Dielectric ReadDielectric(const json& j, const std::string& path, Problems& prob
   return d;
 }
 
+FilmBox ReadFilmBox(const json& j, const std::string& path, Problems& problems) {
+  ObjectReader r(&j, path, problems);
+  FilmBox b;
+  b.series = r.String("series", {}, true).value_or("?");
+  b.dielectric = r.String("dielectric", {}, true).value_or("?");
+  b.rating_v = r.Number("rating_v", Closed(1.0, 1e4), true).value_or(0.0);
+  b.farad = r.Number("farad", OpenLow(0.0, 1.0), true).value_or(0.0);
+  b.code = r.String("code", {}, true).value_or("");
+  const std::vector<double> box = r.Numbers("box_mm", OpenLow(0.0, 100.0), true).value_or(std::vector<double>{});
+  if (box.size() == 3) {
+    b.w_mm = box[0];
+    b.h_mm = box[1];
+    b.l_mm = box[2];
+  } else {
+    problems.Add(r.PathOf("box_mm"), "must hold three sizes", fmt::format("{} numbers", box.size()), "[W, H, L] in mm");
+  }
+  b.source = r.String("source", {}, true).value_or("");
+  r.RejectUnknownKeys();
+  return b;
+}
+
 ResistorTechnology ReadResistor(ObjectReader& parent, const char* key) {
   ObjectReader r(parent.Object(key, true), parent.PathOf(key), parent.problems());
   ResistorTechnology t;
@@ -62,6 +83,24 @@ PassiveLibrary PassiveLibrary::Parse(std::string_view file, std::string_view tex
     for (size_t i = 0; i < list->size(); ++i) {
       lib.dielectrics_.push_back(ReadDielectric((*list)[i], fmt::format("dielectrics[{}]", i), problems));
     }
+  }
+  {
+    ObjectReader boxes(root.Object("film_boxes", true), "film_boxes", problems);
+    boxes.Get("rule");
+    lib.largest_film_box_w_mm_ = boxes.Number("largest_w_mm", OpenLow(0.0, 100.0), true).value_or(11.0);
+    if (const json* list = boxes.Array("parts", true)) {
+      for (size_t i = 0; i < list->size(); ++i) {
+        const std::string path = fmt::format("film_boxes.parts[{}]", i);
+        FilmBox b = ReadFilmBox((*list)[i], path, problems);
+        if (lib.Find(b.dielectric) == nullptr) {
+          problems.Add(path + ".dielectric", "names no dielectric of the table", b.dielectric, "a dielectrics[].name");
+        }
+        lib.film_boxes_.push_back(std::move(b));
+      }
+    }
+    boxes.RejectUnknownKeys();
+    std::stable_sort(lib.film_boxes_.begin(), lib.film_boxes_.end(),
+                     [](const FilmBox& a, const FilmBox& b) { return a.series != b.series ? a.series < b.series : a.farad < b.farad; });
   }
   {
     ObjectReader roles(root.Object("roles", true), "roles", problems);
@@ -170,6 +209,19 @@ double PassiveLibrary::MaxValue(const std::string& role, bool smd, double vdd_ma
 
 const char* PassiveLibrary::RoleOf(std::string_view ref) {
   return ref == "C1" ? "timing" : ref == "C2" ? "loop" : "post";
+}
+
+}  // namespace tachopll
+
+namespace tachopll {
+
+const FilmBox* PassiveLibrary::FilmBoxFor(std::string_view series, double farad) const {
+  // Sorted by value within a series: the first row at or above the value (a relative 1e-9 for
+  // values read back from E-series text).
+  for (const FilmBox& b : film_boxes_) {
+    if (b.series == series && b.farad >= farad * (1 - 1e-9)) return &b;
+  }
+  return nullptr;
 }
 
 }  // namespace tachopll

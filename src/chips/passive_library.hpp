@@ -27,6 +27,18 @@ struct Dielectric {
   std::string source;
 };
 
+/// A through-hole film capacitor of known box (datasheets/passives.json film_boxes): the value,
+/// rating and ordering code of one row of its maker's value table, with the box it comes in.
+struct FilmBox {
+  std::string series;      ///< "MKS 2", "MKP 2"
+  std::string dielectric;  ///< the Dielectric::name it is made of
+  double rating_v{0.0};    ///< DC rating, V
+  double farad{0.0};       ///< the value, F
+  std::string code;        ///< WIMA's ordering code without tolerance and packing (14 characters)
+  double w_mm{0.0}, h_mm{0.0}, l_mm{0.0};  ///< the box: width (across the leads' line), height, length (along it)
+  std::string source;
+};
+
 /// A resistor technology.
 struct ResistorTechnology {
   std::string name;          ///< "metal film", "thick film"
@@ -72,12 +84,20 @@ class PassiveLibrary {
   const ResistorTechnology& Resistors(bool smd) const { return smd ? thick_film_ : metal_film_; }
   const TrimmerModel& Trimmer() const { return trimmer_; }
   const Dielectric* Find(std::string_view name) const;
+  /// The known box a film capacitor of `series` ("MKS 2") and value `farad` fits in: the row of
+  /// that value, else the next larger known value's (boxes grow with the value at a rating),
+  /// nullptr above the largest known one (then the series' largest 5 mm box, LargestFilmBoxW).
+  const FilmBox* FilmBoxFor(std::string_view series, double farad) const;
+  /// The widest 5 mm-pitch film box (mm): the footprint for a value above every known box.
+  double LargestFilmBoxW() const { return largest_film_box_w_mm_; }
   /// The role of a capacitor by its reference designator: "C1" timing, "C2" loop, the others
   /// (the post-filter's) post.
   static const char* RoleOf(std::string_view ref);
 
  private:
   std::vector<Dielectric> dielectrics_;
+  std::vector<FilmBox> film_boxes_;  ///< by series, ascending in value
+  double largest_film_box_w_mm_{11.0};
   std::vector<std::pair<std::string, std::vector<std::string>>> roles_;
   ResistorTechnology metal_film_, thick_film_;
   TrimmerModel trimmer_;

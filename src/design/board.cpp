@@ -147,15 +147,47 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
     return;
   }
   const bool mkp4 = !pet && farad > 1e-6 * (1 + 1e-9);
-  const double w = farad <= 0.1e-6 ? 2.5 : farad <= 0.33e-6 ? 3.5 : farad <= 1e-6 ? 4.5 : farad <= 2.2e-6 ? 5.5
-                   : farad <= 4.7e-6 ? 7.2 : 11.0;
-  p.footprint = mkp4 ? "Capacitor_THT:C_Rect_L13.0mm_W5.0mm_P10.00mm_FKS3_FKP3_MKS4"
-                     : fmt::format("Capacitor_THT:C_Rect_L7.2mm_W{:.1f}mm_P5.00mm_FKS2_FKP2_MKS2_MKP2", w);
-  p.datasheet = pet ? "WIMA MKS 2" : mkp4 ? "WIMA MKP 4" : "WIMA MKP 2";
-  p.description = fmt::format("capacitor, {} (WIMA {}, {}, 63 V, +/-{:g} %, {} mm pitch; order code by box size from "
-                              "the series table), {} ({}){}",
-                              d->name, pet ? "MKS 2" : mkp4 ? "MKP 4" : "MKP 2", FormatSi(farad, "F"), 100 * tolerance,
-                              mkp4 ? 10 : 5, tc, why, ToOrder(farad, d));
+  const std::string series = pet ? "MKS 2" : mkp4 ? "MKP 4" : "MKP 2";
+  p.datasheet = "WIMA " + series;
+  if (mkp4) {
+    p.footprint = "Capacitor_THT:C_Rect_L13.0mm_W5.0mm_P10.00mm_FKS3_FKP3_MKS4";
+    p.description = fmt::format("capacitor, {} (WIMA MKP 4, {}, 63 V, +/-{:g} %, 10 mm pitch; order code and box by value "
+                                "from the series table: the footprint is MKP 4's smallest 10 mm box, check it before "
+                                "layout), {} ({}){}",
+                                d->name, FormatSi(farad, "F"), 100 * tolerance, tc, why, ToOrder(farad, d));
+    return;
+  }
+  // The 5 mm box: the value's own where datasheets/passives.json knows it, else the next larger
+  // known value's (a footprint never smaller than the part), else the series' largest; KiCad's
+  // FKS2/MKS2 footprints come in these widths.
+  const PassiveLibrary& lib = PassiveLibrary::Builtin();
+  const FilmBox* box = lib.FilmBoxFor(series, farad);
+  const double box_w = box != nullptr ? box->w_mm : lib.LargestFilmBoxW();
+  double w = 11.0;
+  for (const double kicad_w : {2.5, 3.0, 3.5, 4.5, 5.5, 7.2, 8.5, 11.0}) {
+    if (kicad_w >= box_w - 1e-9) {
+      w = kicad_w;
+      break;
+    }
+  }
+  p.footprint = fmt::format("Capacitor_THT:C_Rect_L7.2mm_W{:.1f}mm_P5.00mm_FKS2_FKP2_MKS2_MKP2", w);
+  // WIMA's tolerances are J, K and M: a tighter one has no standard code.
+  const bool exact = box != nullptr && std::abs(box->farad - farad) <= 1e-9 * farad && box->rating_v == 63.0 &&
+                     tol != 'G';
+  std::string order;
+  if (exact) {
+    p.mpn = fmt::format("{}{}SSD", box->code, tol);
+    order = fmt::format("box {:g} x {:g} x {:g} mm", box->w_mm, box->h_mm, box->l_mm);
+  } else if (box != nullptr) {
+    order = fmt::format("order code by box size from the series table; footprint for the box of {} ({:g} x {:g} x "
+                        "{:g} mm), which this value's does not exceed",
+                        FormatSi(box->farad, "F"), box->w_mm, box->h_mm, box->l_mm);
+  } else {
+    order = fmt::format("order code by box size from the series table; footprint for the series' widest 5 mm box "
+                        "(W {:g} mm)", lib.LargestFilmBoxW());
+  }
+  p.description = fmt::format("capacitor, {} (WIMA {}, {}, 63 V, +/-{:g} %, 5 mm pitch; {}), {} ({}){}", d->name, series,
+                              FormatSi(farad, "F"), 100 * tolerance, order, tc, why, ToOrder(farad, d));
 }
 
 void OrderDecoupling(BoardPart& p, bool smd) {

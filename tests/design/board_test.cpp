@@ -12,6 +12,7 @@
 
 #include "chips/chip_library.hpp"
 #include "design/board.hpp"
+#include "chips/passive_library.hpp"
 #include "report/bom_csv.hpp"
 #include "sample_design.hpp"
 #include "test_support.hpp"
@@ -241,4 +242,53 @@ TEST_CASE("film capacitors are WIMA standard values (E6) and a value between its
     CHECK(p.description.find("an E12 step, on request from WIMA") != std::string::npos);
   }
   CHECK(seen);
+}
+
+TEST_CASE("a film capacitor's footprint is never smaller than its box, and a known box gives WIMA's code") {
+  // datasheets/passives.json film_boxes (WIMA-BOXES): MKS 2 100 nF/63 V 2.5 x 6.5 x 7.2 mm
+  // (MKS2C031001A00), 2.2 µF/63 V 7.2 x 13 x 7.2 mm (MKS2C042201K00); MKP 2 1 µF/63 V
+  // 11 x 16 x 7.2 mm (MKP2C041001N00). A value between them takes the next larger known box; one
+  // above the largest, the widest 5 mm box (W 11 mm).
+  const PassiveLibrary& lib = PassiveLibrary::Builtin();
+  REQUIRE(lib.FilmBoxFor("MKS 2", 2.2e-6) != nullptr);
+  CHECK(lib.FilmBoxFor("MKS 2", 2.2e-6)->code == "MKS2C042201K00");
+  CHECK(lib.FilmBoxFor("MKS 2", 1.5e-6)->farad == Approx(2.2e-6));
+  CHECK(lib.FilmBoxFor("MKS 2", 47e-9)->code == "MKS2C031001A00");
+  CHECK(lib.FilmBoxFor("MKS 2", 4.7e-6) == nullptr);
+  CHECK(lib.FilmBoxFor("MKP 2", 150e-9)->code == "MKP2C041001N00");
+  CHECK(lib.LargestFilmBoxW() == 11.0);
+  // The geared motor's C2 (PET, 5 % in its spec) read back at four values.
+  struct Want {
+    double farad;
+    const char* footprint_w;
+    const char* mpn;
+  };
+  for (const Want& w : {Want{2.2e-6, "W7.2mm", "MKS2C042201K00JSSD"}, Want{1.5e-6, "W7.2mm", ""},
+                        Want{6.8e-6, "W11.0mm", ""}, Want{10e-6, "W11.0mm", ""}}) {
+    DesignResult r = test::SampleDesign("geared-motor-12ppr");
+    REQUIRE(r.check.spec.parts.capacitor_tolerance == Approx(0.05));
+    r.chosen.snapped.filter.c2 = Farad(w.farad);
+    r.components = r.chosen.snapped.Components(r.check.spec);
+    bool seen = false;
+    for (const BoardPart& p : BuildBoard(r).parts) {
+      if (p.ref != "C2") continue;
+      seen = true;
+      INFO(p.value << ": " << p.footprint << ", " << p.description);
+      CHECK(p.dielectric == "PET film");
+      CHECK(p.footprint.find(w.footprint_w) != std::string::npos);
+      CHECK(p.mpn == w.mpn);
+      if (std::string(w.mpn).empty()) CHECK(p.description.find("order code by box size") != std::string::npos);
+    }
+    CHECK(seen);
+  }
+  // Every PP film row of the hobby kit (150 … 470 nF, MKP 2) sits on the 1 µF box's footprint.
+  int pp = 0;
+  for (const BoardPart& p : BuildBoard(test::SampleDesign("hobby-2wd-20slot")).parts) {
+    if (p.dielectric != "PP film") continue;
+    INFO(p.ref << " " << p.value);
+    ++pp;
+    CHECK(ParseEngineering(p.value) <= 1e-6);
+    CHECK(p.footprint == "Capacitor_THT:C_Rect_L7.2mm_W11.0mm_P5.00mm_FKS2_FKP2_MKS2_MKP2");
+  }
+  CHECK(pp >= 3);
 }
