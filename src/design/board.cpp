@@ -150,8 +150,10 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
   const std::string series = pet ? "MKS 2" : mkp4 ? "MKP 4" : "MKP 2";
   p.datasheet = "WIMA " + series;
   if (mkp4) {
+    // MKP 4 is rated from 100 V (datasheets/passives.json WIMA-FKP02).
+    p.voltage = "100V";
     p.footprint = "Capacitor_THT:C_Rect_L13.0mm_W5.0mm_P10.00mm_FKS3_FKP3_MKS4";
-    p.description = fmt::format("capacitor, {} (WIMA MKP 4, {}, 63 V, +/-{:g} %, 10 mm pitch; order code and box by value "
+    p.description = fmt::format("capacitor, {} (WIMA MKP 4, {}, 100 V, +/-{:g} %, 10 mm pitch; order code and box by value "
                                 "from the series table: the footprint is MKP 4's smallest 10 mm box, check it before "
                                 "layout), {} ({}){}",
                                 d->name, FormatSi(farad, "F"), 100 * tolerance, tc, why, ToOrder(farad, d));
@@ -183,11 +185,17 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
                         "{:g} mm), which this value's does not exceed",
                         FormatSi(box->farad, "F"), box->w_mm, box->h_mm, box->l_mm);
   } else {
+    // Above every known 63 V box: a series reaches its largest values at its lowest rating (MKS 2:
+    // 50 V, the dielectric's rating_v, which the rating check already holds against 1.25 × VDD),
+    // so the row asks for that rating; a higher one fits the same holes if the box does.
+    p.voltage = fmt::format("{:g}V", d->rating_v);
     order = fmt::format("order code by box size from the series table; footprint for the series' widest 5 mm box "
-                        "(W {:g} mm)", lib.LargestFilmBoxW());
+                        "(W {:g} mm); rated {:g} V, the series' lowest, at which its largest values come",
+                        lib.LargestFilmBoxW(), d->rating_v);
   }
-  p.description = fmt::format("capacitor, {} (WIMA {}, {}, 63 V, +/-{:g} %, 5 mm pitch; {}), {} ({}){}", d->name, series,
-                              FormatSi(farad, "F"), 100 * tolerance, order, tc, why, ToOrder(farad, d));
+  p.description = fmt::format("capacitor, {} (WIMA {}, {}, {}, +/-{:g} %, 5 mm pitch; {}), {} ({}){}", d->name, series,
+                              FormatSi(farad, "F"), p.voltage == "63V" ? "63 V" : p.voltage.substr(0, p.voltage.size() - 1) + " V",
+                              100 * tolerance, order, tc, why, ToOrder(farad, d));
 }
 
 void OrderDecoupling(BoardPart& p, bool smd) {

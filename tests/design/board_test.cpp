@@ -262,9 +262,10 @@ TEST_CASE("a film capacitor's footprint is never smaller than its box, and a kno
     double farad;
     const char* footprint_w;
     const char* mpn;
+    const char* voltage;  // above the largest known 63 V box: MKS 2's lowest rating, 50 V
   };
-  for (const Want& w : {Want{2.2e-6, "W7.2mm", "MKS2C042201K00JSSD"}, Want{1.5e-6, "W7.2mm", ""},
-                        Want{6.8e-6, "W11.0mm", ""}, Want{10e-6, "W11.0mm", ""}}) {
+  for (const Want& w : {Want{2.2e-6, "W7.2mm", "MKS2C042201K00JSSD", "63V"}, Want{1.5e-6, "W7.2mm", "", "63V"},
+                        Want{6.8e-6, "W11.0mm", "", "50V"}, Want{10e-6, "W11.0mm", "", "50V"}}) {
     DesignResult r = test::SampleDesign("geared-motor-12ppr");
     REQUIRE(r.check.spec.parts.capacitor_tolerance == Approx(0.05));
     r.chosen.snapped.filter.c2 = Farad(w.farad);
@@ -277,6 +278,7 @@ TEST_CASE("a film capacitor's footprint is never smaller than its box, and a kno
       CHECK(p.dielectric == "PET film");
       CHECK(p.footprint.find(w.footprint_w) != std::string::npos);
       CHECK(p.mpn == w.mpn);
+      CHECK(p.voltage == w.voltage);
       if (std::string(w.mpn).empty()) CHECK(p.description.find("order code by box size") != std::string::npos);
     }
     CHECK(seen);
