@@ -133,6 +133,14 @@ std::string OperatingPointSection(const DesignResult& r) {
                        : fmt::format(", the chip ±{:.0f} % part to part", 100 * std::max(cond.spread_fast, cond.spread_slow)),
       op.v_min, s.motion.min_speed.value(), op.v_min_corner, op.v_max, s.motion.max_speed.value(), op.v_max_corner,
       lo, hi, d.chip->datasheet);
+  if (d.trim.present()) {
+    // OperatingRange varies the threshold, bow and supply around the nominal R1 after the trim:
+    // a bound the design keeps, looser than the trimmed board (whose trim takes those out at f_emax).
+    md += fmt::format("This range is the design's bound: it does not credit the trim with taking out the threshold, "
+                      "the bow and the supply at the top speed, where a trimmed board reads {:.3f} V ± the trim's "
+                      "tolerance at {} °C (the bring-up table below) and moves only with temperature.\n\n",
+                      d.trim.target_v.value(), s.environment.calibration_c);
+  }
   if (d.chip->family == "4000B" && op.v_min < 0.2 * d.vdd.value()) {
     md += fmt::format("At the lowest speed VCO_IN sits below 20 % of VDD ({:.2f} V < {:.2f} V), where the 4000B's curve "
                       "is known to leave its line (Flind; ON specifies linearity only from 2.5 V): the model draws the "

@@ -484,6 +484,44 @@ void DrawChannelB(Canvas& c, const Board& b, double y) {
   c.Label(250, y, "B_SQ", true);
 }
 
+// The pins of the gate and op-amp packages the drawing above does not show (their supply, the
+// spare units' inputs tied off and outputs open, an op-amp's parked section), one line per IC,
+// from the board's own pin lists; U1, U6 and U7 are drawn pin by pin.
+void DrawUndrawnPins(Canvas& c, const Board& b, double x, double y) {
+  std::vector<std::string> lines;
+  for (const char* ref : {"U2", "U3", "U4", "U5"}) {
+    const BoardPart* u = b.Find(ref);
+    if (u == nullptr) continue;
+    std::string supply, tied, tied_high, open, parked;
+    const bool opamp = u->pins.size() == 8;
+    for (const BoardPin& p : u->pins) {
+      const bool power = p.name == "VDD" || p.name == "VSS" || p.name == "V+" || p.name == "V-" || p.name == "VCC" ||
+                         p.name == "GND";
+      auto add = [&](std::string& list, const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
+      if (power) {
+        add(supply, p.number + " " + p.net);
+      } else if (opamp && (p.name == "+INB" || p.name == "-INB" || p.name == "OUTB")) {
+        add(parked, p.number + " " + p.net);
+      } else if (!opamp && p.net.empty()) {
+        add(open, p.number);
+      } else if (!opamp && p.net == "GND") {
+        add(tied, p.number);
+      } else if (!opamp && p.net == "VDD") {
+        add(tied_high, p.number);
+      }
+    }
+    std::string line = fmt::format("{} {}: supply {}", ref, u->mpn, supply);
+    if (!tied.empty()) line += fmt::format("; spare inputs {} tied to GND", tied);
+    if (!tied_high.empty()) line += fmt::format("; inputs {} tied to VDD", tied_high);
+    if (!open.empty()) line += fmt::format("; outputs {} open", open);
+    if (!parked.empty()) line += fmt::format("; section B parked as a follower ({})", parked);
+    lines.push_back(line);
+  }
+  if (lines.empty()) return;
+  c.Text(x, y, "Not drawn above (every pin is in the report's pin tables):", 9, "start", true);
+  for (size_t i = 0; i < lines.size(); ++i) c.Text(x, y + 13.0 * static_cast<double>(i + 1), lines[i], 9);
+}
+
 SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   Canvas c;
   const bool b_row = NetOf(b, "U5", "4A") == "B_IN" && NetOf(b, "U4", "1B") != "B_SQ";
@@ -771,6 +809,7 @@ SchematicDrawing DrawSchematic(const Board& b, const std::string& title) {
   c.Ground(x + 20, yb + 20);
 
   c.EndShift();
+  DrawUndrawnPins(c, b, 360, 800);
   if (b_row) DrawChannelB(c, b, 870);
   DrawStandstill(c, b, ys);
   // The sheet grows to what was drawn (a wide readout chain), with a 20 px margin.
