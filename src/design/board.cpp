@@ -736,16 +736,22 @@ Board BuildBoard(const DesignResult& r) {
     if (two_channels) enc.push_back("ENC_B");
     if (two_channels && s.encoder.sensor.emitters == 2) enc.push_back("LED_B");
     Connector(b, "J1", enc, false,
-              "slot sensor: phototransistor collector(s) to ENC_A (ENC_B), IR LED anode(s) to LED_A (LED_B), LED "
-              "cathode(s) and emitter(s) to GND");
+              two_channels ? "slot sensor: phototransistor collectors to ENC_A and ENC_B, IR LED anode(s) to LED_A "
+                             "(LED_B), LED cathode(s) and emitters to GND"
+                           : "slot sensor: phototransistor collector to ENC_A, IR LED anode to LED_A, LED cathode and "
+                             "emitter to GND");
   } else {
     enc.insert(enc.end(), {"VDD", "GND"});
     if (two_channels) enc.push_back("ENC_B");
     Connector(b, "J1", enc, false,
-              fmt::format("encoder: A (and B) in, its supply out at VDD ({:g} V): the encoder must run from VDD and "
-                          "swing 0 ... VDD (an open-collector output does, with R21); a 5 V push-pull encoder on a "
-                          "higher VDD needs a level shifter",
-                          s.pll.supply.value()));
+              fmt::format("encoder: {} in, its supply out at VDD ({:g} V): the encoder must run from VDD and "
+                          "swing 0 ... VDD (an open-collector output does, with R21){}",
+                          two_channels ? "A and B" : "A", s.pll.supply.value(),
+                          s.SupplyMaxV() > 5.5 ? fmt::format("; a 5 V push-pull encoder does not (it cannot reach the "
+                                                             "Schmitt trigger's upper threshold at {:g} V): it needs "
+                                                             "its own 5 V supply and a level shifter",
+                                                             s.pll.supply.value())
+                                               : ""));
   }
   // Q1's V_DS is rated -20 V: a reversed supply above 80 % of it is not protected (none of the
   // 4046's recommended supplies, 15 V + 5 %, gets there).
@@ -823,12 +829,12 @@ Board BuildBoard(const DesignResult& r) {
   if (ss.present && r.direction.present) {
     Connector(b, "J3", {"ADC", "GND", "VADC", "MOVING", "DIR"}, true,
               fmt::format("to the host: the reading for its ADC, ground, the ADC's own supply ({:g} V){}, MOVING "
-                          "(a logic input: low, read the speed as zero) and DIR (high forward: the reading's sign)",
+                          "(a logic input: low, the reading is not valid: take the speed from the encoder's edges) and DIR (high forward: the reading's sign)",
                           s.adc.vref.value(), post ? " for U3, R32 and R33" : " for R32 and R33"));
   } else if (ss.present) {
     Connector(b, "J3", {"ADC", "GND", "VADC", "MOVING"}, true,
               fmt::format("to the host: the reading for its ADC, ground, the ADC's own supply ({:g} V){} and MOVING "
-                          "(a logic input: low, read the speed as zero)",
+                          "(a logic input: low, the reading is not valid: take the speed from the encoder's edges)",
                           s.adc.vref.value(), post ? " for U3 and R32" : " for R32"));
   } else if (post) {
     Connector(b, "J3", {"ADC", "GND", "VADC"}, true,

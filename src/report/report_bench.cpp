@@ -86,7 +86,7 @@ std::string BringUpChecks(const DesignResult& r) {
   md += fmt::format(
       "The ADC reads the voltage against its own reference: keep that reference as steady as the reading must be "
       "(a reference 1 % low reads {:+.4f} m/s at {} m/s and {:+.4f} m/s at {} m/s: more than 1 % of the speed, "
-      "since the reading does not start at 0 V), or calibrate against it. Close JP1 afterwards.\n\n",
+      "since the reading does not start at 0 V), or calibrate against it. Keep JP1 open for what follows.\n\n",
       ref_error(s.motion.max_speed), s.motion.max_speed.value(), ref_error(s.motion.min_speed),
       s.motion.min_speed.value());
   if (r.standstill.present) {
@@ -103,7 +103,8 @@ std::string BringUpChecks(const DesignResult& r) {
         FormatSi(ss.timeout.max_s, "s"), FormatSi(ss.holdoff.nominal_s, "s"), FormatSi(ss.holdoff.min_s, "s"),
         FormatSi(ss.holdoff.max_s, "s"));
     if (r.direction.present) {
-      md += "Direction (J3 pin 5, DIR): with the encoder connected and JP1 closed, turn the wheel forward by hand: DIR "
+      md += "Direction (J3 pin 5, DIR), last, after the calibration: with JP1 closed and the encoder connected (the "
+            "generator removed), turn the wheel forward by hand: DIR "
             "is high; backward: low. Forward is the way B lags A; on the mirrored wheel of a differential drive swap A "
             "and B at J1 (or invert the sign in the host).\n\n";
     }
@@ -187,7 +188,9 @@ std::string OperatingPointSection(const DesignResult& r) {
       "15 V).\n"
       "3. Let the loop settle (a second or two), then turn RV1 until VCO_IN reads {:.3f} V ± {:.0f} mV{} on a "
       "DMM (its average: pin 9 carries the comparator's pulses through R4). More resistance raises VCO_IN.\n"
-      "4. Check the table below, then close JP1 ({} drives pin 14 again) and calibrate (below).\n\n",
+      "4. Check the table below, the standstill detector and the calibration (below), all with JP1 still open and "
+      "the generator on TP4; close JP1 last ({} drives pin 14 again; a generator on TP4 with JP1 closed fights "
+      "that output).\n\n",
       d.chip->part, 100 * std::max(d.chip->spread_fast, d.chip->spread_slow), FormatSi(preset, "\xCE\xA9"),
       s.pll.supply.value(), SigDriver(s), d.trim.target_hz.value(), s.pll.supply.value(), d.trim.target_v.value(),
       1e3 * dv, k < 1.0 ? fmt::format(" (U2 pin 1, BUF, reads the same), {:.3f} V at the ADC input", k * d.trim.target_v.value()) : "",
@@ -248,19 +251,33 @@ std::string StandstillSection(const DesignResult& r) {
   md += fmt::format(
       "| monostable | R | C | nominal | over tolerance ({:.0f} %) | set from |\n|---|---|---|---|---|---|\n"
       "| timeout T_a (R30, C30) | {} | {} | {} | {} … {} | {:.2f} × the longest SIG interval at the lowest speed, {} "
-      "(hold-min-speed, this disc) |\n"
-      "| hold-off T_b (R31, C31) | {} | {} | {} | {} … {} | {:.2f} × the reading's settling once the rate check passes, {} "
-      "(at least two intervals) |\n\n",
+      "(hold-min-speed, this disc), ÷ (1 − {:.0f} %) for the tolerance |\n"
+      "| hold-off T_b (R31, C31) | {} | {} | {} | {} … {} | {} |\n\n",
       100 * d.tolerance, FormatPartValue(d.timeout.r.value(), true), FormatPartValue(d.timeout.c.value(), false),
       FormatSi(d.timeout.nominal_s, "s"), FormatSi(d.timeout.min_s, "s"), FormatSi(d.timeout.max_s, "s"), kTimeoutMargin,
-      FormatSi(d.longest_interval_s, "s"), FormatPartValue(d.holdoff.r.value(), true),
+      FormatSi(d.longest_interval_s, "s"), 100 * d.tolerance, FormatPartValue(d.holdoff.r.value(), true),
       FormatPartValue(d.holdoff.c.value(), false), FormatSi(d.holdoff.nominal_s, "s"), FormatSi(d.holdoff.min_s, "s"),
-      FormatSi(d.holdoff.max_s, "s"), kHoldoffMargin, FormatSi(d.settle_s, "s"));
+      FormatSi(d.holdoff.max_s, "s"),
+      // The larger of the two sets the target (standstill.cpp), which the shortest part of the
+      // tolerance must still reach: target / (1 − tolerance), then the next RC up.
+      kHoldoffMargin * d.settle_s >= 2.0 * d.longest_interval_s
+          ? fmt::format("{:.2f} × the reading's settling once the rate check passes, {} (more than two intervals, "
+                        "{}), ÷ (1 − {:.0f} %) for the tolerance",
+                        kHoldoffMargin, FormatSi(d.settle_s, "s"), FormatSi(2.0 * d.longest_interval_s, "s"),
+                        100 * d.tolerance)
+          : d.settle_s <= 0.0
+                ? fmt::format("two of the longest SIG intervals, {} (the reading has already settled when the rate "
+                              "check passes), ÷ (1 − {:.0f} %) for the tolerance",
+                              FormatSi(2.0 * d.longest_interval_s, "s"), 100 * d.tolerance)
+                : fmt::format("two of the longest SIG intervals, {} (more than {:.2f} × the reading's settling once "
+                              "the rate check passes, {}), ÷ (1 − {:.0f} %) for the tolerance",
+                              FormatSi(2.0 * d.longest_interval_s, "s"), kHoldoffMargin, FormatSi(d.settle_s, "s"),
+                              100 * d.tolerance));
   md += fmt::format(
       "The `stop` run (the wheel decelerates to rest at {:.3g} s, restarts at {:.3g} s) and the `reverse` run, each "
       "figure the worst over their stops, at its worst tolerance corner:\n\n| check | result | limit |\n|---|---|---|\n"
-      "| MOVING low, relative to the wheel coming to rest (longest T_a) | {} | ≤ {} after (2/f_emin, the disc's {} at "
-      "the lowest speed) |\n"
+      "| MOVING low, relative to the wheel coming to rest (longest T_a) | {} | ≤ {} after (two periods of the disc's "
+      "channel A at the lowest speed, {}) |\n"
       "| MOVING back after the restart (shortest T_a, longest T_b) | {} | ≤ {:g} s |\n"
       "| reading above the true speed while MOVING | {:.3g} m/s | ≤ {:g} m/s |\n"
       "| the same without the hold-off | {:.3g} m/s | |\n| the same with a bare edge timeout (no U7) | {:.3g} m/s | |\n\n"

@@ -1,5 +1,7 @@
 #include "report/report_markdown.hpp"
 
+#include "design/method_choice.hpp"
+
 #include "report/method_table_output.hpp"
 
 #include "design/sig_front_end.hpp"
@@ -32,6 +34,13 @@ std::string Header(const DesignResult& r) {
   std::string md = fmt::format("# {} — tachopll design report\n\n", MarkdownText(s.name.empty() ? r.check.source : s.name));
   md += fmt::format("Verdict: **{}**.\n\n", r.meets_spec ? "the design meets the spec"
                                                           : (r.feasible ? "the design does NOT meet the spec" : "infeasible"));
+  // The method table can advise against the board the verdict describes: say so at the top, where
+  // someone ordering reads first.
+  if (r.methods.capture_wins) {
+    md += fmt::format("Recommended: **{}, not this board**: on this robot's disc the PLL does not beat the best "
+                      "microcontroller method by tachopll's {:.0f} % margin (section Which method to build).\n\n",
+                      r.methods.recommended, 100 * kPllMustWinBy);
+  }
   for (const Finding& f : r.findings) md += fmt::format("- {}\n", ReasonText(f));
   return md;
 }
@@ -54,11 +63,19 @@ std::string SpecSection(const Spec& s) {
 std::string WindowSection(const DesignResult& r) {
   const FrequencyWindow& w = r.check.window;
   std::string md = "## Frequency window\n\n![The frequency window on one log axis](window.svg)\n\n";
-  md += "| f_vmax | f_c (reading bandwidth) | f_emin | f_emax | ripple at min speed |\n|---|---|---|---|---|\n";
+  md += "| f_vmax | f_c (reading bandwidth) | f_emin | f_emax | lowest ripple frequency, at min speed |\n"
+        "|---|---|---|---|---|\n";
   md += fmt::format("| {} | {} | {} | {} | {} |\n\n", FormatSi(w.f_vmax.value(), "Hz"),
                     r.feasible ? FormatSi(r.chosen.loop.f_c_hz, "Hz") : "-", FormatSi(w.f_emin.value(), "Hz"),
                     FormatSi(w.f_emax.value(), "Hz"),
                     r.feasible ? FormatSi(r.chosen.loop.ripple_frequency_hz, "Hz") : "-");
+  if (const int k = Multiplier(r.check.spec.pll.front_end);
+      k > 1 && r.feasible && std::abs(r.chosen.loop.ripple_frequency_hz * k / w.f_emin.value() - 1.0) < 1e-9) {
+    md += fmt::format("f_emin and f_emax are SIG's, the {} front end's {} pulses per hole; the lowest ripple the "
+                      "comparator leaves is at the disc's own frequency ({} at the lowest speed: uneven pulses, from "
+                      "the duty or the A/B phase, repeat once per hole), where the attenuation is quoted.\n\n",
+                      ToString(r.check.spec.pll.front_end), k, FormatSi(r.chosen.loop.ripple_frequency_hz, "Hz"));
+  }
   md += "Where the spec can be designed, over the encoder's holes and the velocity bandwidth against the lowest "
         "speed (each cell is this spec with those two values, judged as `check` judges it: the window, the chip's "
         "limits, VCO_IN's usable range at every corner; the dashed lines are the computed remedies):\n\n"
@@ -183,10 +200,18 @@ std::string ValidationSection(const DesignResult& r) {
                     "mean nothing at constant speed); ramp: up and down at the spec's acceleration "
                     "limits.\n",
                     s.motion.min_speed.value(), s.motion.max_speed.value());
+  const int fine = FineEncoderHoles(s);
+  const double fine_edges = fine * s.encoder.turns_per_wheel_turn;
   md += fmt::format("\nM: rising edges counted in windows of 1/adc.sample_rate_hz; {} holes is the "
-                    "fine encoder of the paper's comparison (4096 edges per wheel turn). T: both edges "
-                    "timed with a 1 MHz timer, as a microcontroller capture unit does.\n\n",
-                    FineEncoderHoles(s));
+                    "reference encoder of the paper's comparison ({:g} holes per wheel turn at this gearing, the "
+                    "nearest to the paper's 4096){}. T: both edges timed with a 1 MHz timer, as a microcontroller "
+                    "capture unit does.\n\n",
+                    fine, fine_edges,
+                    fine <= s.encoder.holes
+                        ? fmt::format("; this robot's own encoder ({} holes) is finer still, so the reference is "
+                                      "not a finer alternative here",
+                                      s.encoder.holes)
+                        : "");
   for (const ScenarioResult& run : r.validation.runs) {
     md += fmt::format("![{0} profile: true speed, PLL reading and M method](transient_{0}.svg)\n\n", run.profile);
     md += fmt::format("![{0} profile: error of the PLL reading and of the M method with {1} holes](error_{0}.svg)\n\n",
@@ -244,9 +269,10 @@ std::string CalibrationSection(const DesignResult& r) {
   const double per_m_s = EncoderFrequency(s, MetresPerSecond(1.0)).value();
   std::string md = fmt::format(
       "## Calibration\n\nCalibrate with the signal generator of the bring-up rather than the wheel: for each speed "
-      "below feed its SIG frequency f = {}u·n·g/(π·d) = u × {:.5g} Hz per m/s into pin 14 (as in the bring-up{}) and "
-      "record the mean ADC voltage. Measure the wheel's diameter d first: the reading is only as good as it (1 % of "
-      "d is 1 % of the speed).\n\n",
+      "below feed its SIG frequency f = {}u·n·g/(π·d) = u × {:.5g} Hz per m/s into TP4, pin 14, with JP1 still open "
+      "(as in the bring-up{}) and record the mean ADC voltage; close JP1 when the table is recorded (the front end "
+      "then drives pin 14: never feed the generator with JP1 closed, it would fight that output). Measure the "
+      "wheel's diameter d first: the reading is only as good as it (1 % of d is 1 % of the speed).\n\n",
       Multiplier(s.pll.front_end) > 1 ? fmt::format("{}·", Multiplier(s.pll.front_end)) : "", per_m_s,
       Multiplier(s.pll.front_end) > 1
           ? fmt::format(": the {} front end makes {} pulses per hole", ToString(s.pll.front_end), Multiplier(s.pll.front_end))
