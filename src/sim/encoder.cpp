@@ -189,9 +189,12 @@ std::vector<EncoderEdge> EncoderModel::SigEdges(const MotorTrajectory& motion, S
   if (multiplier >= 4) {
     for (const EncoderEdge& e : ChannelB().Edges(motion, t0, t1)) toggles.push_back(e.t);
   }
+  // Each channel's edges come in time order (Edges), so the toggles are a merge of sorted runs,
+  // not a sort: A (and B), then the same shifted by the pulse. The same sequence as sorting.
+  if (multiplier >= 4) std::inplace_merge(toggles.begin(), toggles.begin() + static_cast<long>(a.size()), toggles.end());
   const size_t n = toggles.size();
   for (size_t i = 0; i < n; ++i) toggles.push_back(toggles[i] + pulse_s);
-  std::sort(toggles.begin(), toggles.end());
+  std::inplace_merge(toggles.begin(), toggles.begin() + static_cast<long>(n), toggles.end());
   std::vector<EncoderEdge> sig;
   sig.reserve(toggles.size());
   bool high = false;
