@@ -35,7 +35,8 @@ std::string DesignUsage() {
                "in log-space (DIRECT-L then BOBYQA) against the transient simulation of the design\n"
                "profiles, snaps every part jointly to the spec's E-series, compares with the datasheet\n"
                "procedure, validates, runs a Monte Carlo tolerance analysis and writes design.json,\n"
-               "report.md, report.html, bom.csv, netlist.cir and the plots into DIR, all or nothing\n"
+               "report.md, report.html, bom.csv, netlist.cir, design.kicad_sch, design.net, schematic.svg and\n"
+               "the plots into DIR, all or nothing\n"
                "(a staging directory beside DIR is swapped in whole; a lock keeps two runs apart).",
                DesignFlags(),
                "0 the design meets the spec, 1 infeasible or fails validation, 2 bad input,\n"
