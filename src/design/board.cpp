@@ -176,6 +176,7 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
   // WIMA's tolerances are J, K and M: a tighter one has no standard code.
   const bool exact = box != nullptr && std::abs(box->farad - farad) <= 1e-9 * farad && box->rating_v == 63.0 &&
                      tol != 'G';
+  double rating_v = 63.0;  // the row's rating: MKS 2 / MKP 2 at 63 V, where the known boxes are
   std::string order;
   if (exact) {
     p.mpn = fmt::format("{}{}SSD", box->code, tol);
@@ -188,14 +189,14 @@ void OrderCapacitor(BoardPart& p, double farad, const Dielectric* d, double tole
     // Above every known 63 V box: a series reaches its largest values at its lowest rating (MKS 2:
     // 50 V, the dielectric's rating_v, which the rating check already holds against 1.25 × VDD),
     // so the row asks for that rating; a higher one fits the same holes if the box does.
-    p.voltage = fmt::format("{:g}V", d->rating_v);
+    rating_v = d->rating_v;
     order = fmt::format("order code by box size from the series table; footprint for the series' widest 5 mm box "
                         "(W {:g} mm); rated {:g} V, the series' lowest, at which its largest values come",
-                        lib.LargestFilmBoxW(), d->rating_v);
+                        lib.LargestFilmBoxW(), rating_v);
   }
-  p.description = fmt::format("capacitor, {} (WIMA {}, {}, {}, +/-{:g} %, 5 mm pitch; {}), {} ({}){}", d->name, series,
-                              FormatSi(farad, "F"), p.voltage == "63V" ? "63 V" : p.voltage.substr(0, p.voltage.size() - 1) + " V",
-                              100 * tolerance, order, tc, why, ToOrder(farad, d));
+  p.voltage = fmt::format("{:g}V", rating_v);
+  p.description = fmt::format("capacitor, {} (WIMA {}, {}, {:g} V, +/-{:g} %, 5 mm pitch; {}), {} ({}){}", d->name,
+                              series, FormatSi(farad, "F"), rating_v, 100 * tolerance, order, tc, why, ToOrder(farad, d));
 }
 
 void OrderDecoupling(BoardPart& p, bool smd) {
