@@ -5,32 +5,10 @@
 
 #include "chips/passive_library.hpp"
 #include "design/calibration.hpp"
+#include "design/variation.hpp"
 #include "design/vco_sizing.hpp"
 
 namespace tachopll {
-
-namespace {
-
-// The total R1 (fixed part + trimmer setting) at which `d`'s VCO, with its C1 scaled by
-// `c1_factor` and the chip `instance` at supply `vdd`, runs at target_hz with VCO_IN = target_v:
-// bisection on log R1 (f falls as R1 rises), as TrimmedR1 (variation.cpp) sets a built board.
-double R1ForTarget(const CircuitDesign& d, double c1_factor, const VcoInstance& instance, Volt vdd, double target_v,
-                   double target_hz) {
-  CircuitDesign t = d;
-  t.trim = VcoTrim{};
-  t.vco.c1 = d.vco.c1 * c1_factor;
-  t.chip_instance = instance;
-  t.vdd = vdd;
-  double lo = std::log(d.vco.r1.value() / 8.0), hi = std::log(d.vco.r1.value() * 8.0);
-  for (int i = 0; i < 48; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    t.vco.r1 = Ohm(std::exp(mid));
-    (t.Vco().FrequencyHz(target_v) > target_hz ? lo : hi) = mid;
-  }
-  return std::exp(0.5 * (lo + hi));
-}
-
-}  // namespace
 
 VcoTrim TrimFor(const DesignContext& c, const CircuitDesign& d) {
   VcoTrim t;
@@ -46,7 +24,7 @@ VcoTrim TrimFor(const DesignContext& c, const CircuitDesign& d) {
   // the bow and the supply (each moves the R1 a given frequency needs at a fixed VCO_IN;
   // scaling by the spread and C1 alone left a slow chip with a low threshold out of reach).
   // f is monotone in the spread and C1, so their two extremes bound it; the other three are
-  // tried at both ends. A 2 % margin covers what the law does not (its fit residual).
+  // tried at both ends. The 2 % margin on either side is the earlier sizing's, kept.
   const VcoConditions& k = c.vco_conditions;
   double low = 1e300, high = 0.0;
   for (const bool slow : {true, false}) {
@@ -57,7 +35,13 @@ VcoTrim TrimFor(const DesignContext& c, const CircuitDesign& d) {
           chip.scale *= slow ? 1 - c.chip.spread_slow : 1 + c.chip.spread_fast;
           chip.threshold_shift_v += shift;
           chip.bow += bow;
-          const double r = R1ForTarget(d, slow ? 1 + ctol : 1 - ctol, chip, vdd, t.target_v.value(), t.target_hz.value());
+          CircuitDesign corner = nominal;
+          corner.vco.c1 = d.vco.c1 * (slow ? 1 + ctol : 1 - ctol);
+          corner.chip_instance = chip;
+          corner.vdd = vdd;
+          const double r = R1ForTarget(corner, t.target_v.value(), t.target_hz.value(), d.vco.r1.value() / 8.0,
+                                       d.vco.r1.value() * 8.0)
+                               .value();
           low = std::min(low, r);
           high = std::max(high, r);
         }

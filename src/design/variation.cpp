@@ -7,28 +7,29 @@ namespace tachopll {
 namespace {
 
 // The effective R1 of a trimmed board: the setting of RV1 at which the board's VCO runs at
-// target_hz with VCO_IN = target_v, by bisection (f falls as R1 rises), clamped to the trimmer's
-// travel (a board the trimmer cannot reach stays at the end of it).
+// target_hz with VCO_IN = target_v, within the trimmer's travel.
 Ohm TrimmedR1(const CircuitDesign& b, double fixed_factor, double pot_factor) {
   const double lo = b.trim.fixed.value() * fixed_factor;
-  const double hi = lo + b.trim.pot.value() * pot_factor;
-  auto f_at = [&](double r1) {
-    CircuitDesign t = b;
-    t.vco.r1 = Ohm(r1);
-    return t.Vco().FrequencyHz(b.trim.target_v.value());
-  };
-  const double target = b.trim.target_hz.value();
-  if (f_at(lo) <= target) return Ohm(lo);
-  if (f_at(hi) >= target) return Ohm(hi);
-  double a = lo, z = hi;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (a + z);
-    (f_at(mid) > target ? a : z) = mid;
-  }
-  return Ohm(0.5 * (a + z));
+  return R1ForTarget(b, b.trim.target_v.value(), b.trim.target_hz.value(), lo, lo + b.trim.pot.value() * pot_factor);
 }
 
 }  // namespace
+
+Ohm R1ForTarget(const CircuitDesign& board, double target_v, double target_hz, double lo, double hi) {
+  CircuitDesign t = board;
+  auto f_at = [&](double r1) {
+    t.vco.r1 = Ohm(r1);
+    return t.Vco().FrequencyHz(target_v);
+  };
+  if (f_at(lo) <= target_hz) return Ohm(lo);
+  if (f_at(hi) >= target_hz) return Ohm(hi);
+  double a = lo, z = hi;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (a + z);
+    (f_at(mid) > target_hz ? a : z) = mid;
+  }
+  return Ohm(0.5 * (a + z));
+}
 
 CircuitDesign AtCalibration(const CircuitDesign& design, const BuildVariation& v) {
   CircuitDesign b = design;

@@ -35,6 +35,11 @@ struct BuildVariation {
 /// (VCO_IN = trim.target_v at trim.target_hz), within the trimmer's range. Not yet calibrated.
 CircuitDesign AtCalibration(const CircuitDesign& design, const BuildVariation& v);
 
+/// The effective R1 (fixed part + trimmer setting) in [lo, hi] at which `board`'s VCO runs at
+/// `target_hz` with VCO_IN = `target_v`, by bisection (f falls as R1 rises); clamped to the end
+/// of [lo, hi] when the target lies outside it (a trimmer that cannot reach it stays at its end).
+Ohm R1ForTarget(const CircuitDesign& board, double target_v, double target_hz, double lo, double hi);
+
 /// The same board at `v.temperature_c`: every part and the chip's VCO moved by its tempco from the
 /// calibration temperature `calibration_c`. The calibration is the board's own (taken at
 /// calibration_c).

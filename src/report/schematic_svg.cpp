@@ -489,6 +489,7 @@ void DrawChannelB(Canvas& c, const Board& b, double y) {
 // from the board's own pin lists; U1, U6 and U7 are drawn pin by pin.
 void DrawUndrawnPins(Canvas& c, const Board& b, double x, double y) {
   std::vector<std::string> lines;
+  auto add = [](std::string& list, const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
   for (const char* ref : {"U2", "U3", "U4", "U5"}) {
     const BoardPart* u = b.Find(ref);
     if (u == nullptr) continue;
@@ -497,7 +498,6 @@ void DrawUndrawnPins(Canvas& c, const Board& b, double x, double y) {
     for (const BoardPin& p : u->pins) {
       const bool power = p.name == "VDD" || p.name == "VSS" || p.name == "V+" || p.name == "V-" || p.name == "VCC" ||
                          p.name == "GND";
-      auto add = [&](std::string& list, const std::string& item) { list += (list.empty() ? "" : ", ") + item; };
       if (power) {
         add(supply, p.number + " " + p.net);
       } else if (opamp && (p.name == "+INB" || p.name == "-INB" || p.name == "OUTB")) {
