@@ -69,6 +69,7 @@ add_library(tachopll_core STATIC
   src/sim/profile.cpp
   src/sim/motor_response.cpp
   src/sim/encoder.cpp
+  src/sim/heap_tuning.cpp
   src/sim/pll_circuit.cpp
   src/sim/loop_filter.cpp
   src/sim/pll_simulator.cpp

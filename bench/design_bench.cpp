@@ -17,6 +17,7 @@
 
 #include "design/designer.hpp"
 #include "design/work_budget.hpp"
+#include "sim/heap_tuning.hpp"
 #include "spec/spec_json.hpp"
 #include "window/frequency_window.hpp"
 
@@ -47,6 +48,7 @@ std::string Stages(const StageTimes& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepLargeBlocksInHeap();  // as the CLI runs (src/cli/main.cpp)
   const std::string dir = argc > 1 ? argv[1] : ".";
   fmt::print("tachopll design benchmark ({} hardware threads, {} design threads, 1000 Monte Carlo builds)\n\n",
              std::thread::hardware_concurrency(), DesignOptions{}.threads);

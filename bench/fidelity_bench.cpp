@@ -12,6 +12,7 @@
 #include "design/designer.hpp"
 #include "sim/averaged_pll_simulator.hpp"
 #include "sim/experiment.hpp"
+#include "sim/heap_tuning.hpp"
 #include "window/frequency_window.hpp"
 
 using namespace tachopll;
@@ -32,6 +33,7 @@ double Seconds(F&& f, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepLargeBlocksInHeap();  // as the CLI runs (src/cli/main.cpp)
   const std::string dir = argc > 1 ? argv[1] : ".";
   fmt::print("tachopll fidelity benchmark: averaged model vs exact simulator, each sample's design\n\n");
   fmt::print("{:<20} {:<22} {:>9} {:>8} {:>10} {:>10} {:>7} {:>9} {:>9} {:>7}\n", "sample", "profile", "f_sig_min",

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "report/spice_netlist.hpp"
+#include "sim/heap_tuning.hpp"
 #include "sim/motor_response.hpp"
 #include "sim/pll_simulator.hpp"
 #include "spec/spec_json.hpp"
@@ -83,6 +84,7 @@ double TimeRuns(const Case& c, int repeats, PllRunResult& last) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  KeepLargeBlocksInHeap();  // as the CLI runs (src/cli/main.cpp)
   const std::string source_dir = argc > 1 ? argv[1] : ".";
   std::vector<Case> cases{PioneerStep(source_dir), FastEncoder()};
   fmt::print("tachopll simulator benchmark (one core)\n\n");

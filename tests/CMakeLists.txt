@@ -3,7 +3,7 @@ include(CTest)
 include(Catch)
 
 add_library(tachopll_test_main OBJECT catch_main.cpp)
-target_link_libraries(tachopll_test_main PUBLIC Catch2::Catch2)
+target_link_libraries(tachopll_test_main PUBLIC Catch2::Catch2 tachopll_core)
 
 # One Catch2 executable per concept; every TEST_CASE becomes a ctest test with the given label.
 function(tachopll_add_test name label)
@@ -36,6 +36,7 @@ tachopll_add_test(motor_response_test unit sim/motor_response_test.cpp)
 tachopll_add_test(encoder_test unit sim/encoder_test.cpp)
 tachopll_add_test(loop_filter_test unit sim/loop_filter_test.cpp)
 tachopll_add_test(pll_simulator_test unit sim/pll_simulator_test.cpp)
+tachopll_add_test(heap_tuning_test unit sim/heap_tuning_test.cpp)
 tachopll_add_test(averaged_pll_simulator_test unit sim/averaged_pll_simulator_test.cpp)
 tachopll_add_test(standstill_detector_test unit sim/standstill_detector_test.cpp)
 tachopll_add_test(direction_detector_test unit sim/direction_detector_test.cpp)

@@ -4,11 +4,13 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "sim/heap_tuning.hpp"
 #include "spec/input_error.hpp"
 
 // Parses nothing itself: runs one command and maps what it throws to the documented exit codes.
 int main(int argc, char** argv) {
   using tachopll::cli::ExitStatus;
+  tachopll::KeepLargeBlocksInHeap();
   const std::vector<std::string> args(argv + 1, argv + argc);
   ExitStatus status = ExitStatus::kSuccess;
   try {

@@ -128,12 +128,16 @@ PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const 
   return o;
 }
 
-std::vector<EncoderEdge> Experiment::EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked) const {
+const std::vector<EncoderEdge>& Experiment::EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked,
+                                                    std::vector<EncoderEdge>& storage) const {
   const PreparedProfile& q = prepared_.at(i);
+  // The nominal disc's edges are shared, not copied (a copy per run, megabytes at a motor-shaft
+  // encoder's rate).
   if (!ImperfectDisc() || disc_seed == seed_) return kicked || q.kick_s < 0 ? q.edges : q.unkicked_edges;
   std::vector<EncoderEdge> edges =
       EncoderModel::FromSpec(spec_, disc_seed).SigEdges(q.motion, Second(q.t_begin), q.motion.end());
-  return kicked && q.kick_s >= 0 ? Kicked(edges, q.kick_s, q.KickShiftS(), q.t_end) : Until(std::move(edges), q.t_end);
+  storage = kicked && q.kick_s >= 0 ? Kicked(edges, q.kick_s, q.KickShiftS(), q.t_end) : Until(std::move(edges), q.t_end);
+  return storage;
 }
 
 namespace {
@@ -154,11 +158,12 @@ Experiment::Run Experiment::RunProfile(const PllCircuit& circuit, size_t i, std:
   const PreparedProfile& q = prepared_.at(i);
   PllCircuit dense = circuit;
   dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
-  const PllRunResult raw = PllSimulator(dense).Run(EdgesOn(i, disc_seed, true), RunOptions(circuit, i));
+  std::vector<EncoderEdge> storage;
+  const PllRunResult raw = PllSimulator(dense).Run(EdgesOn(i, disc_seed, true, storage), RunOptions(circuit, i));
   Run out{Decimated(raw, q.dense), {}, {}, {}};
   out.score = Score(out.pll, i);
   if (q.kick_s >= 0) {
-    out.plain_dense = PllSimulator(dense).Run(EdgesOn(i, disc_seed, false), RunOptions(circuit, i));
+    out.plain_dense = PllSimulator(dense).Run(EdgesOn(i, disc_seed, false, storage), RunOptions(circuit, i));
     out.score.ringing = KickRinging(raw, out.plain_dense, i);
     out.kicked_dense = raw;
   }

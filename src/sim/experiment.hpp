@@ -143,7 +143,10 @@ class Experiment {
 
  private:
   PllRunOptions RunOptions(const PllCircuit& circuit, size_t i) const;
-  std::vector<EncoderEdge> EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked) const;
+  /// Profile i's edges on disc `disc_seed`: the prepared ones (no copy) for the experiment's own
+  /// disc, else a fresh draw written to `storage` (the returned reference points there).
+  const std::vector<EncoderEdge>& EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked,
+                                          std::vector<EncoderEdge>& storage) const;
 
   Spec spec_;
   std::uint64_t seed_;
