@@ -1,6 +1,9 @@
 // Design benchmark: the wall time of a full `tachopll design` computation (check, every topology
 // optimised on the exact simulator, E-series snapping, validation, disc sweep, 1000 Monte Carlo
-// builds at the multi-fidelity of design/monte_carlo.hpp) on all cores, per stage:
+// builds at the multi-fidelity of design/monte_carlo.hpp, the method table) on all cores, per
+// stage, plus the rendering of the files it writes (report, plots, feasibility maps, BOM, netlist,
+// KiCad files); ratios and targets are on the sum, what the user waits for, with the work budget's
+// estimate beside it:
 //   1. the sample robots;
 //   2. a family derived from the Pioneer 2-DX with the encoder's top frequency f_emax stepped
 //      log-evenly from 10 Hz to 200 kHz (holes = f_emax·π·d/(g·v_max); the motor's bandwidth
@@ -17,6 +20,7 @@
 
 #include "design/designer.hpp"
 #include "design/work_budget.hpp"
+#include "report/design_files.hpp"
 #include "sim/heap_tuning.hpp"
 #include "spec/spec_json.hpp"
 #include "window/frequency_window.hpp"
@@ -27,15 +31,27 @@ namespace {
 
 struct Timed {
   DesignResult result;
-  double seconds{0.0};
+  double seconds{0.0};  ///< RunDesign: check, search, validation, Monte Carlo, disc, method table
+  double files_s{0.0};  ///< DesignFiles: the report, its plots and maps, BOM, netlist, KiCad files
+  double Command() const { return seconds + files_s; }
 };
 
-Timed Design(const Spec& spec, const std::string& name, int repeats, DesignOptions options = {}) {
+// The best of `repeats` designs; with `spec_json`, the files `tachopll design` writes are rendered
+// too (not written), so that Command() is what the user waits for less the process start.
+Timed Design(const Spec& spec, const std::string& name, int repeats, DesignOptions options = {},
+             const nlohmann::json* spec_json = nullptr) {
   Timed best;
   best.seconds = 1e9;
   for (int i = 0; i < repeats; ++i) {
     DesignResult r = RunDesign(spec, name, ChipLibrary::Builtin(), options);
-    if (r.times.total < best.seconds) best = {std::move(r), r.times.total};
+    double files_s = 0.0;
+    if (spec_json) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto files = DesignFiles(r, *spec_json, name);
+      files_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (files.empty()) files_s = NAN;
+    }
+    if (r.times.total + files_s < best.Command()) best = {std::move(r), r.times.total, files_s};
   }
   return best;
 }
@@ -52,24 +68,38 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : ".";
   fmt::print("tachopll design benchmark ({} hardware threads, {} design threads, 1000 Monte Carlo builds)\n\n",
              std::thread::hardware_concurrency(), DesignOptions{}.threads);
-  const Spec pioneer_spec = LoadSpecFile(dir + "/designs/pioneer-2dx.json");
-  const Timed pioneer = Design(pioneer_spec, "pioneer-2dx", 3);
-  const double base = pioneer.seconds;
+  const LoadedSpec pioneer_loaded = LoadSpec(dir + "/designs/pioneer-2dx.json");
+  const Spec& pioneer_spec = pioneer_loaded.spec;
+  const Timed pioneer = Design(pioneer_spec, "pioneer-2dx", 3, {}, &pioneer_loaded.json);
+  const double base = pioneer.Command();
+  // The work budget's estimate (design/work_budget.hpp) beside the measured command: the budget
+  // refuses a spec on this estimate, so its error is part of what the sweep shows.
+  const auto estimate_of = [](const Spec& spec) {
+    return EstimateDesignWork(spec, DesignOptions{}).Seconds(DesignOptions{}.threads);
+  };
 
-  fmt::print("1. Samples (s; the Pioneer best of 3)\n");
-  fmt::print("{:<20} {:>9} {:>7} {:>7}  {}\n", "sample", "f_emax", "total", "ratio", "stages (s) / Monte Carlo fidelity");
+  fmt::print("1. Samples (s; the Pioneer best of 3). design: RunDesign (search, validation, Monte Carlo, disc,\n"
+             "   method table); files: the report, plots, maps, BOM, netlist and KiCad files rendered;\n"
+             "   command = design + files, what `tachopll design` takes less its start and writes; ratio on it\n");
+  fmt::print("{:<20} {:>9} {:>7} {:>6} {:>8} {:>7} {:>9}  {}\n", "sample", "f_emax", "design", "files", "command",
+             "ratio", "estimate", "stages (s) / Monte Carlo fidelity");
   for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line"}) {
-    const Spec spec = LoadSpecFile(dir + "/designs/" + name + ".json");
-    const Timed t = std::string(name) == "pioneer-2dx" ? pioneer : Design(spec, name, 1);
+    const LoadedSpec loaded = LoadSpec(dir + "/designs/" + name + ".json");
+    const Spec& spec = loaded.spec;
+    const Timed t = std::string(name) == "pioneer-2dx" ? pioneer : Design(spec, name, 1, {}, &loaded.json);
     const MonteCarloFidelity& f = t.result.tolerance.fidelity;
-    fmt::print("{:<20} {:>6.0f} Hz {:>7.2f} {:>6.2f}x  {}; {} ({} exact builds, bound {:.3f}), yield {:.1f} %\n", name,
-               ComputeFrequencyWindow(spec).f_emax.value(), t.seconds, t.seconds / base, Stages(t.result.times),
-               f.model, f.exact_builds, f.bound, 100 * t.result.tolerance.yield);
+    fmt::print("{:<20} {:>6.0f} Hz {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} ({} exact builds, bound "
+               "{:.3f}), yield {:.1f} %\n",
+               name, ComputeFrequencyWindow(spec).f_emax.value(), t.seconds, t.files_s, t.Command(),
+               t.Command() / base, estimate_of(spec), Stages(t.result.times), f.model, f.exact_builds, f.bound,
+               100 * t.result.tolerance.yield);
   }
-  fmt::print("Pioneer target <= 1.5 s: {:.2f} s, {}\n\n", base, base <= 1.5 ? "met" : "MISSED");
+  fmt::print("Pioneer target <= 1.5 s: command {:.2f} s (design {:.2f} s), {}\n\n", base, pioneer.seconds,
+             base <= 1.5 ? "met" : "MISSED");
 
   fmt::print("2. Encoder top frequency sweep (the Pioneer with holes and motor bandwidth scaled)\n");
-  fmt::print("{:>9} {:>6} {:>8} {:>7} {:>7}  {}\n", "f_emax", "holes", "feasible", "total", "ratio", "stages (s)");
+  fmt::print("{:>9} {:>6} {:>8} {:>7} {:>6} {:>8} {:>7} {:>9}  {}\n", "f_emax", "holes", "feasible", "design", "files",
+             "command", "ratio", "estimate", "stages (s)");
   const double d = pioneer_spec.wheel.diameter.value(), g = pioneer_spec.encoder.turns_per_wheel_turn;
   const double vmax = pioneer_spec.motion.max_speed.value(), vmin = pioneer_spec.motion.min_speed.value();
   double worst_ratio = 0.0;
@@ -78,23 +108,27 @@ int main(int argc, char** argv) {
   for (int k = 0; k < kPoints; ++k) {
     const double target = 10.0 * std::pow(2e4, static_cast<double>(k) / (kPoints - 1));
     Spec spec = pioneer_spec;
+    nlohmann::json json = pioneer_loaded.json;
     spec.encoder.holes = std::max(1, static_cast<int>(std::lround(target * M_PI * d / (g * vmax))));
     const double f_emax = spec.encoder.holes * g * vmax / (M_PI * d);
     spec.motor.natural_frequency = Hertz(std::min(spec.motor.natural_frequency.value(), f_emax * vmin / vmax / 5.0));
-    const double estimate = EstimateDesignWork(spec, DesignOptions{}).Seconds(DesignOptions{}.threads);
+    json["encoder"]["holes"] = spec.encoder.holes;
+    json["motor"]["natural_frequency_hz"] = spec.motor.natural_frequency.value();
+    const double estimate = estimate_of(spec);
     if (estimate > kWorkBudgetS) {
-      fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7} {:>7}  refused by the work budget: ~{:.0f} s estimated\n", f_emax,
-                 spec.encoder.holes, "-", "-", "-", estimate);
+      fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7} {:>6} {:>8} {:>7} {:>7.0f} s  refused by the work budget\n", f_emax,
+                 spec.encoder.holes, "-", "-", "-", "-", "-", estimate);
       all_run = false;
       continue;
     }
-    const Timed t = Design(spec, fmt::format("sweep-{}", k), 1);
-    const double ratio = t.seconds / base;
+    const Timed t = Design(spec, fmt::format("sweep-{}", k), 1, {}, &json);
+    const double ratio = t.Command() / base;
     if (t.result.feasible) worst_ratio = std::max(worst_ratio, ratio);
     const MonteCarloFidelity& f = t.result.tolerance.fidelity;
-    fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7.2f} {:>6.2f}x  {}; {} builds exact{}\n", f_emax, spec.encoder.holes,
-               t.result.feasible ? (t.result.meets_spec ? "meets" : "fails") : "no", t.seconds, ratio,
-               Stages(t.result.times), f.exact_builds, f.reason.empty() ? "" : " (" + f.reason + ")");
+    fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} builds exact{}\n", f_emax,
+               spec.encoder.holes, t.result.feasible ? (t.result.meets_spec ? "meets" : "fails") : "no", t.seconds,
+               t.files_s, t.Command(), ratio, estimate, Stages(t.result.times), f.exact_builds,
+               f.reason.empty() ? "" : " (" + f.reason + ")");
   }
   fmt::print("Slowest feasible design / Pioneer: {:.2f}x (target <= 2x: {}){}\n\n", worst_ratio,
              worst_ratio <= 2.0 && all_run ? "met" : "MISSED",

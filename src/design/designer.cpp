@@ -255,18 +255,22 @@ std::vector<FrontEnd> FrontEndsOf(const Spec& spec) {
 DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLibrary& chips,
                        const DesignOptions& options) {
   const std::vector<FrontEnd> fronts = FrontEndsOf(spec);
+  const auto start = std::chrono::steady_clock::now();
   if (fronts.size() == 1) {
     Spec one = spec;
     one.pll.front_end = fronts.front();
     DesignResult r = RunDesignFor(one, source, chips, options);
     r.front_ends = {OptionOf(r)};
     r.front_ends.front().chosen = true;
-    if (options.validate && r.feasible) r.methods = MethodTableFor(r, options.seed);
+    if (options.validate && r.feasible) {
+      r.methods = MethodTableFor(r, options.seed);
+      // The method table is part of the design's time, as on the multi-front-end path below.
+      r.times.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
     return r;
   }
   // Each front end designed on its own SIG (its window, VCO and loop), scored on the same
   // profiles and disc; the cheapest feasible one is validated. Ties go to fewer parts (1×).
-  const auto start = std::chrono::steady_clock::now();
   auto t0 = start;
   // The front ends search side by side (the 2x/4x ones have a single PC2 topology each, so one
   // thread per front end balances the cores); results by index: the same for any thread count.

@@ -57,29 +57,37 @@ VcoOperatingRange OperatingRange(const ChipModel& chip, const VcoConditions& c,
   r.v_min = 1e300;
   r.v_max = -1e300;
   r.top_slow_hz = 1e300;
+  // The corners' descriptions are formatted once, for the two that bind: the bisections of
+  // TopSpan and the feasibility map's cells call this thousands of times.
+  struct Corner {
+    double vdd{0.0}, shift{0.0}, bow{0.0};
+  } lo_at, hi_at;
   for (double shift : {c.threshold_shift_min_v, c.threshold_shift_max_v}) {
     for (double bow : {-c.bow, c.bow}) {
       for (Volt vdd : {c.vdd_low, c.vdd_high}) {
-        // The threshold in absolute volts (its nominal plus the shift), for a bench reader.
-        const std::string where =
-            fmt::format("VDD {:.3g} V, threshold {:.2f} V, bow {:+.1f} %", vdd.value(),
-                        chip.vco.CoefficientsAt(vdd).threshold.value() + shift, 100 * bow);
         const VcoCurve f_fast = VcoCurve::Chip(chip.vco, parts, vdd, {fast, shift, bow});
         const VcoCurve f_slow = VcoCurve::Chip(chip.vco, parts, vdd, {slow, shift, bow});
         const double v_lo = f_fast.InputFor(w.f_emin.value());
         const double v_hi = f_slow.InputFor(w.f_emax.value());
         if (v_lo < r.v_min) {
           r.v_min = v_lo;
-          r.v_min_corner = std::string(c.trim_residual > 0 ? "trimmed, fast corner, " : "fast chip, ") + where;
+          lo_at = {vdd.value(), shift, bow};
         }
         if (v_hi > r.v_max) {
           r.v_max = v_hi;
-          r.v_max_corner = std::string(c.trim_residual > 0 ? "trimmed, slow corner, " : "slow chip, ") + where;
+          hi_at = {vdd.value(), shift, bow};
         }
         r.top_slow_hz = std::min(r.top_slow_hz, f_slow.FrequencyHz(vdd.value()));
       }
     }
   }
+  // The threshold in absolute volts (its nominal plus the shift), for a bench reader.
+  const auto where = [&](const Corner& k) {
+    return fmt::format("VDD {:.3g} V, threshold {:.2f} V, bow {:+.1f} %", k.vdd,
+                       chip.vco.CoefficientsAt(Volt(k.vdd)).threshold.value() + k.shift, 100 * k.bow);
+  };
+  r.v_min_corner = std::string(c.trim_residual > 0 ? "trimmed, fast corner, " : "fast chip, ") + where(lo_at);
+  r.v_max_corner = std::string(c.trim_residual > 0 ? "trimmed, slow corner, " : "slow chip, ") + where(hi_at);
   return r;
 }
 
