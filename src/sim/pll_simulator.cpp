@@ -59,6 +59,8 @@ class PllRun {
   // theta_now: θ at the edge's instant on the current segment (the event loop has it already).
   void OnEncoderEdge(double theta_now);
   void OnSample(double t_sample);
+  // PC2 only: SIG's falling edges up to t_end, counted and passed over (see the .cpp).
+  void SkipFallingEdges();
   void MeasureSigRise(double t, double theta);
 
   const PllCircuit& c_;
@@ -169,6 +171,19 @@ void PllRun::OnEncoderEdge(double theta_now) {
   if (Drive() != mode_) Restart(e.t, theta_now);
 }
 
+// PC2 reads only SIG's rising edges (Drive() ignores sig_ for it), so a falling edge changes
+// nothing the run computes: stepping the event loop to it only evaluated θ there, a third of a
+// PC2 run's steps. It is counted as an event, as before, and the VCO edges it used to bracket are
+// found from the next candidate instead (the same crossing, to SolvePhaseCrossing's 1e-13 s).
+void PllRun::SkipFallingEdges() {
+  while (next_edge_ < edges_.size() && !edges_[next_edge_].rising && edges_[next_edge_].t <= t_end_) {
+    ++next_edge_;
+    ++result_.events;
+    ++result_.encoder_edges;
+    sig_ = false;
+  }
+}
+
 // An ADC sample: the state at t_sample, the demodulator offset, quantisation, calibration.
 void PllRun::OnSample(double t_sample) {
   ++result_.events;
@@ -199,6 +214,7 @@ PllRunResult PllRun::Run() {
                                     result_.events, t_seg_);
       return std::move(result_);
     }
+    if (!pc1_) SkipFallingEdges();
     const double t_edge = next_edge_ < edges_.size() ? edges_[next_edge_].t : kNever;
     const double t_sample = sample_index_ <= last_sample_ ? sample_index_ / fs_ : kNever;
     const double t_cand = std::min({t_edge, t_sample, t_end_});
