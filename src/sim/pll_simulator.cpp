@@ -55,7 +55,7 @@ class PllRun {
   void Restart(double t_now, double theta_now);
   // The segment from state x_ at t_now in the current drive mode, with the VCO law linearised there.
   void BeginSegment(double t_now, double theta_now);
-  void OnVcoEdge(double t_cand);
+  void OnVcoEdge(double t_cand, double theta_cand, double rate_cand);
   // theta_now: θ at the edge's instant on the current segment (the event loop has it already).
   void OnEncoderEdge(double theta_now);
   void OnSample(double t_sample);
@@ -126,9 +126,17 @@ void PllRun::BeginSegment(double t_now, double theta_now) {
 
 // The VCO reaches target_ before t_cand: it rises at integer phase, falls at +½. A rising VCO
 // edge moves PC2 down; the filter segment restarts only when the comparator output changes.
-void PllRun::OnVcoEdge(double t_cand) {
+void PllRun::OnVcoEdge(double t_cand, double theta_cand, double rate_cand) {
   const auto theta = [this](double tau, double& rate) { return ThetaAt(tau, rate); };
-  const double guess = f_seg_ > 0 ? (target_ - theta_seg_) / f_seg_ : 0.5 * (t_cand - t_seg_);
+  // The first iterate, a linear step: for PC1 back from the candidate (θ and its rate are known
+  // there, and the VCO edge lies within the SIG half-period before it), for PC2 forward from the
+  // segment's start (in lock it began at the SIG rise just before; its candidate is often the next
+  // rise, a period on, as falling edges are passed over). Measured on sim_bench: PC1 +10 %
+  // against the forward step, PC2 −4 % with the backward one.
+  const double tau_cand = t_cand - t_seg_;
+  const double guess = pc1_ && rate_cand > 0 ? tau_cand - (theta_cand - target_) / rate_cand
+                       : f_seg_ > 0          ? (target_ - theta_seg_) / f_seg_
+                                             : 0.5 * tau_cand;
   const double tau = SolvePhaseCrossing(theta, target_, t_cand - t_seg_, guess);
   ++result_.events;
   ++result_.vco_edges;
@@ -221,7 +229,7 @@ PllRunResult PllRun::Run() {
     double rate = 0.0;
     const double theta_cand = ThetaAt(t_cand - t_seg_, rate);
     if (theta_cand >= target_ && theta_cand > theta_seg_) {
-      OnVcoEdge(t_cand);
+      OnVcoEdge(t_cand, theta_cand, rate);
     } else if (t_edge <= t_sample && t_edge <= t_end_) {
       // t_cand is this edge's instant and the segment has not moved: θ there is theta_cand
       // (the same evaluation the handler would repeat twice).
