@@ -58,9 +58,20 @@ double MeanProduct(const std::vector<double>& a, const std::vector<double>& b, l
   const double* pa = a.data() + begin;
   const double* pb = b.data() + (begin + k);
   const long count = end - begin;
-  double s = 0;
-  for (long i = 0; i < count; ++i) s += pa[i] * pb[i];
-  return s / static_cast<double>(count);
+  // Four partial sums: one running sum is a chain of dependent additions that runs at the adder's
+  // latency; four independent ones let the core overlap them (the lag search calls this ~500
+  // times per run and was an eighth of the Pioneer's design time). The sum's rounding differs
+  // from the single chain's in the last bits.
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  long i = 0;
+  for (; i + 4 <= count; i += 4) {
+    s0 += pa[i] * pb[i];
+    s1 += pa[i + 1] * pb[i + 1];
+    s2 += pa[i + 2] * pb[i + 2];
+    s3 += pa[i + 3] * pb[i + 3];
+  }
+  for (; i < count; ++i) s0 += pa[i] * pb[i];
+  return ((s0 + s1) + (s2 + s3)) / static_cast<double>(count);
 }
 
 // x_i − mean for i < n.
