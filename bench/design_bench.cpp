@@ -49,7 +49,6 @@ Timed Design(const Spec& spec, const std::string& name, int repeats, DesignOptio
       const auto t0 = std::chrono::steady_clock::now();
       const auto files = DesignFiles(r, *spec_json, name);
       files_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (files.empty()) files_s = NAN;
     }
     if (r.times.total + files_s < best.Command()) best = {std::move(r), r.times.total, files_s};
   }

@@ -144,7 +144,8 @@ class Experiment {
  private:
   PllRunOptions RunOptions(const PllCircuit& circuit, size_t i) const;
   /// Profile i's edges on disc `disc_seed`: the prepared ones (no copy) for the experiment's own
-  /// disc, else a fresh draw written to `storage` (the returned reference points there).
+  /// disc or a perfect one (every seed gives the same edges), else a fresh draw written to
+  /// `storage` (the returned reference points there).
   const std::vector<EncoderEdge>& EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked,
                                           std::vector<EncoderEdge>& storage) const;
 

@@ -59,7 +59,7 @@ class PllRun {
   // theta_now: θ at the edge's instant on the current segment (the event loop has it already).
   void OnEncoderEdge(double theta_now);
   void OnSample(double t_sample);
-  // PC2 only: SIG's falling edges up to t_end, counted and passed over (see the .cpp).
+  // PC2 while not pumping down: SIG's falling edges up to t_end, counted and passed over (.cpp).
   void SkipFallingEdges();
   void MeasureSigRise(double t, double theta);
 
@@ -183,6 +183,10 @@ void PllRun::OnEncoderEdge(double theta_now) {
 // nothing the run computes: stepping the event loop to it only evaluated θ there, a third of a
 // PC2 run's steps. It is counted as an event, as before, and the VCO edges it used to bracket are
 // found from the next candidate instead (the same crossing, to SolvePhaseCrossing's 1e-13 s).
+// Only while PC2 pumps up or floats (the caller checks pfd_ ≥ 0): VCO_IN then does not fall, so θ
+// over the segment never decreases and a crossing cannot be passed and undone before the next
+// candidate. Pumping down, the linearised law could turn θ back (an unlocked start) and the
+// falling edges stay candidates as before.
 void PllRun::SkipFallingEdges() {
   while (next_edge_ < edges_.size() && !edges_[next_edge_].rising && edges_[next_edge_].t <= t_end_) {
     ++next_edge_;
@@ -222,7 +226,7 @@ PllRunResult PllRun::Run() {
                                     result_.events, t_seg_);
       return std::move(result_);
     }
-    if (!pc1_) SkipFallingEdges();
+    if (!pc1_ && pfd_ >= 0) SkipFallingEdges();
     const double t_edge = next_edge_ < edges_.size() ? edges_[next_edge_].t : kNever;
     const double t_sample = sample_index_ <= last_sample_ ? sample_index_ / fs_ : kNever;
     const double t_cand = std::min({t_edge, t_sample, t_end_});

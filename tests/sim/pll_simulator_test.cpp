@@ -85,6 +85,56 @@ TEST_CASE("Locked at a constant frequency, VCO_IN sits where the VCO runs at the
   }
 }
 
+TEST_CASE("PC2 reads only SIG's rising edges: the duty changes no sample, from an unlocked start too") {
+  // PC2 is edge-triggered (pll_simulator.hpp): SIG's falling edges are counted but change nothing,
+  // so a 20 % and an 80 % duty give the same run. From VCO_IN at VDD the loop first pumps down,
+  // where the simulator keeps the falling edges as candidates (pll_simulator.cpp); locked, it
+  // passes over them. Both must agree to the phase solver's precision.
+  PllCircuit c = test::KnownAnswerCircuit();
+  c.comparator = PhaseComparator::kPc2;
+  c.filter.kind = LoopFilterKind::kLagLead;
+  c.filter.r3 = Ohm(68e3);
+  c.filter.r4 = Ohm(27e3);
+  c.filter.c2 = Farad(2.7e-6);
+  const auto run = [&](double duty, bool unlocked) {
+    std::vector<EncoderEdge> edges;
+    for (int k = -400; k < 400; ++k) {
+      edges.push_back({k / 40.0, true});
+      edges.push_back({(k + duty) / 40.0, false});
+    }
+    PllRunOptions o;
+    // t_begin between a rise and the next fall at either duty: both runs see the same edges.
+    o.t_begin = Second(unlocked ? -0.0249 : -1.0);
+    o.t_end = Second(4.0);
+    o.initial_frequency_hz = 40.0;
+    if (unlocked) o.unlocked_vco_in = c.vdd.value();
+    return PllSimulator(c).Run(edges, o);
+  };
+  for (bool unlocked : {false, true}) {
+    INFO((unlocked ? "unlocked start" : "locked start"));
+    const PllRunResult a = run(0.2, unlocked), b = run(0.8, unlocked);
+    REQUIRE(a.status == SimulationStatus::kReachedEnd);
+    REQUIRE(a.samples.size() == b.samples.size());
+    CHECK(a.events == b.events);
+    CHECK(a.vco_edges == b.vco_edges);
+    CHECK(a.cycle_slips == b.cycle_slips);
+    double worst = 0.0;
+    for (size_t i = 0; i < a.samples.size(); ++i) worst = std::max(worst, std::abs(a.samples[i].vco_in - b.samples[i].vco_in));
+    CHECK(worst < 1e-9);
+    // The unlocked start really starts away from lock (f⁻¹(40 Hz) = 2.147 V) and pulls in: the
+    // means over the first 20 ms and the last second (a sample on a SIG rise catches PC2's pulse,
+    // R4 above C2, so single samples are not the level).
+    const double v_lock = (40.0 - 4.904) / 16.346;
+    const auto mean = [&](size_t from, size_t to) {
+      double sum = 0.0;
+      for (size_t i = from; i < to; ++i) sum += a.samples[i].vco_in;
+      return sum / static_cast<double>(to - from);
+    };
+    if (unlocked) CHECK(mean(0, 20) > v_lock + 0.5);
+    CHECK(mean(a.samples.size() - 1000, a.samples.size()) == Approx(v_lock).margin(0.05));
+  }
+}
+
 TEST_CASE("ADC codes are right up to 32 bits (64-bit codes, the LSB from 2^bits)") {
   // The PC2 loop locked at 40 Hz puts VCO_IN at (40 − 4.904)/16.346 = 2.147 V; the code of a
   // b-bit ADC on a 5 V reference is floor(2.147/5·2^b), and the reading (n + ½)·LSB, for every b.
