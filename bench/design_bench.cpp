@@ -9,7 +9,7 @@
 //      log-evenly from 10 Hz to 200 kHz (holes = f_emax·π·d/(g·v_max); the motor's bandwidth
 //      capped at f_emin/5 so that the window stays open), with each design's ratio to the
 //      Pioneer's time. A spec the work budget would refuse (design/work_budget.hpp) is reported
-//      with its estimate, not run.
+//      with its estimate; the first within 1.5x of the budget is run past it too.
 // Targets (issue 12): the Pioneer in <= 1.5 s, every spec up to 200 kHz in <= 2x the Pioneer.
 // Run by scripts/bench.
 #include <fmt/format.h>
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   const double d = pioneer_spec.wheel.diameter.value(), g = pioneer_spec.encoder.turns_per_wheel_turn;
   const double vmax = pioneer_spec.motion.max_speed.value(), vmin = pioneer_spec.motion.min_speed.value();
   double worst_ratio = 0.0;
-  bool all_run = true;
+  bool all_run = true, ran_past_budget = false;
   constexpr int kPoints = 9;
   for (int k = 0; k < kPoints; ++k) {
     const double target = 10.0 * std::pow(2e4, static_cast<double>(k) / (kPoints - 1));
@@ -114,20 +114,29 @@ int main(int argc, char** argv) {
     json["encoder"]["holes"] = spec.encoder.holes;
     json["motor"]["natural_frequency_hz"] = spec.motor.natural_frequency.value();
     const double estimate = estimate_of(spec);
-    if (estimate > kWorkBudgetS) {
-      fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7} {:>6} {:>8} {:>7} {:>7.0f} s  refused by the work budget\n", f_emax,
-                 spec.encoder.holes, "-", "-", "-", "-", "-", estimate);
+    // A spec the budget refuses is reported with its estimate; the first one within
+    // kPastBudgetFactor of the budget is also run past it, to show what the refusal saves the
+    // user (and how far the estimate is off where it matters).
+    constexpr double kPastBudgetFactor = 1.5;
+    const bool refused = estimate > kWorkBudgetS;
+    if (refused) {
       all_run = false;
-      continue;
+      if (ran_past_budget || estimate > kPastBudgetFactor * kWorkBudgetS) {
+        fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7} {:>6} {:>8} {:>7} {:>7.0f} s  refused by the work budget\n", f_emax,
+                   spec.encoder.holes, "-", "-", "-", "-", "-", estimate);
+        continue;
+      }
+      ran_past_budget = true;
     }
     const Timed t = Design(spec, fmt::format("sweep-{}", k), 1, {}, &json);
     const double ratio = t.Command() / base;
-    if (t.result.feasible) worst_ratio = std::max(worst_ratio, ratio);
+    if (t.result.feasible && !refused) worst_ratio = std::max(worst_ratio, ratio);
     const MonteCarloFidelity& f = t.result.tolerance.fidelity;
     fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} builds exact{}\n", f_emax,
                spec.encoder.holes, t.result.feasible ? (t.result.meets_spec ? "meets" : "fails") : "no", t.seconds,
                t.files_s, t.Command(), ratio, estimate, Stages(t.result.times), f.exact_builds,
-               f.reason.empty() ? "" : " (" + f.reason + ")");
+               (f.reason.empty() ? "" : " (" + f.reason + ")") +
+                   (refused ? "; refused by the work budget, run past it here" : ""));
   }
   fmt::print("Slowest feasible design / Pioneer: {:.2f}x (target <= 2x: {}){}\n\n", worst_ratio,
              worst_ratio <= 2.0 && all_run ? "met" : "MISSED",
