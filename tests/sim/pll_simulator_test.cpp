@@ -50,20 +50,9 @@ TEST_CASE("Known answer (ngspice): with a 1 Hz motor it holds lock and settles t
 
 TEST_CASE("Locked at a constant frequency, VCO_IN sits where the VCO runs at the input") {
   for (PhaseComparator pc : {PhaseComparator::kPc1, PhaseComparator::kPc2}) {
-    PllCircuit c = test::KnownAnswerCircuit();
-    c.comparator = pc;
-    if (pc == PhaseComparator::kPc2) {
-      c.filter.kind = LoopFilterKind::kLagLead;
-      c.filter.r3 = Ohm(68e3);
-      c.filter.r4 = Ohm(27e3);
-      c.filter.c2 = Farad(2.7e-6);
-    }
+    const PllCircuit c = pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit();
     const double f = 40.0;
-    std::vector<EncoderEdge> edges;
-    for (int k = -400; k < 400; ++k) {
-      edges.push_back({k / f, true});
-      edges.push_back({(k + 0.5) / f, false});
-    }
+    const std::vector<EncoderEdge> edges = test::SquareWave(f, 0.5, -400, 400);
     PllRunOptions o;
     o.t_begin = Second(-9.0);
     o.t_end = Second(5.0);
@@ -90,18 +79,9 @@ TEST_CASE("PC2 reads only SIG's rising edges: the duty changes no sample, from a
   // so a 20 % and an 80 % duty give the same run. From VCO_IN at VDD the loop first pumps down,
   // where the simulator keeps the falling edges as candidates (pll_simulator.cpp); locked, it
   // passes over them. Both must agree to the phase solver's precision.
-  PllCircuit c = test::KnownAnswerCircuit();
-  c.comparator = PhaseComparator::kPc2;
-  c.filter.kind = LoopFilterKind::kLagLead;
-  c.filter.r3 = Ohm(68e3);
-  c.filter.r4 = Ohm(27e3);
-  c.filter.c2 = Farad(2.7e-6);
+  const PllCircuit c = test::KnownAnswerPc2Circuit();
   const auto run = [&](double duty, bool unlocked) {
-    std::vector<EncoderEdge> edges;
-    for (int k = -400; k < 400; ++k) {
-      edges.push_back({k / 40.0, true});
-      edges.push_back({(k + duty) / 40.0, false});
-    }
+    const std::vector<EncoderEdge> edges = test::SquareWave(40.0, duty, -400, 400);
     PllRunOptions o;
     // t_begin between a rise and the next fall at either duty: both runs see the same edges.
     o.t_begin = Second(unlocked ? -0.0249 : -1.0);
@@ -138,17 +118,8 @@ TEST_CASE("PC2 reads only SIG's rising edges: the duty changes no sample, from a
 TEST_CASE("ADC codes are right up to 32 bits (64-bit codes, the LSB from 2^bits)") {
   // The PC2 loop locked at 40 Hz puts VCO_IN at (40 − 4.904)/16.346 = 2.147 V; the code of a
   // b-bit ADC on a 5 V reference is floor(2.147/5·2^b), and the reading (n + ½)·LSB, for every b.
-  PllCircuit c = test::KnownAnswerCircuit();
-  c.comparator = PhaseComparator::kPc2;
-  c.filter.kind = LoopFilterKind::kLagLead;
-  c.filter.r3 = Ohm(68e3);
-  c.filter.r4 = Ohm(27e3);
-  c.filter.c2 = Farad(2.7e-6);
-  std::vector<EncoderEdge> edges;
-  for (int k = -400; k < 400; ++k) {
-    edges.push_back({k / 40.0, true});
-    edges.push_back({(k + 0.5) / 40.0, false});
-  }
+  PllCircuit c = test::KnownAnswerPc2Circuit();
+  const std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -400, 400);
   PllRunOptions o;
   o.t_begin = Second(-9.0);
   o.t_end = Second(2.0);

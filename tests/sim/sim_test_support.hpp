@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "sim/encoder.hpp"
 #include "sim/pll_circuit.hpp"
 #include "test_support.hpp"
 
@@ -22,6 +23,28 @@ inline PllCircuit KnownAnswerCircuit(double sample_rate_hz = 1000.0) {
   c.calibration.speed_m_s_per_v = 16.346 / cycles_per_metre;
   c.calibration.offset_v = -4.904 / 16.346;
   return c;
+}
+
+/// KnownAnswerCircuit with PC2 and a lag-lead filter (R3 68 kΩ, R4 27 kΩ, C2 2.7 µF).
+inline PllCircuit KnownAnswerPc2Circuit() {
+  PllCircuit c = KnownAnswerCircuit();
+  c.comparator = PhaseComparator::kPc2;
+  c.filter.kind = LoopFilterKind::kLagLead;
+  c.filter.r3 = Ohm(68e3);
+  c.filter.r4 = Ohm(27e3);
+  c.filter.c2 = Farad(2.7e-6);
+  return c;
+}
+
+/// A square wave at `f_hz` with high fraction `duty`: cycles k in [first, last), each rising at
+/// k/f and falling at (k + duty)/f.
+inline std::vector<EncoderEdge> SquareWave(double f_hz, double duty, int first, int last) {
+  std::vector<EncoderEdge> edges;
+  for (int k = first; k < last; ++k) {
+    edges.push_back({k / f_hz, true});
+    edges.push_back({(k + duty) / f_hz, false});
+  }
+  return edges;
 }
 
 /// A centred moving average over `width` samples (a cycle average of the comparator ripple).
