@@ -1,6 +1,6 @@
 #include "sim/heap_tuning.hpp"
 
-#include <cstdlib>  // defines __GLIBC__ on glibc, which the test below needs
+#include <cstdlib>  // defines __GLIBC__ on glibc, which the #if below reads
 
 #if defined(__GLIBC__)
 #include <malloc.h>
