@@ -72,6 +72,7 @@ add_library(tachopll_core STATIC
   src/sim/heap_tuning.cpp
   src/sim/pll_circuit.cpp
   src/sim/loop_filter.cpp
+  src/sim/loop_settling.cpp
   src/sim/pll_simulator.cpp
   src/sim/averaged_pll_simulator.cpp
   src/sim/standstill_detector.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/averaged_pll_simulator.hpp"
+#include "sim/loop_settling.hpp"
 #include "sim/run_size.hpp"
 
 namespace tachopll {
@@ -16,6 +17,11 @@ constexpr double kAveragedSampleCost = 5.0;
 
 double WarmupPolicy::Seconds(double initial_frequency_hz) const {
   return std::clamp(periods / std::max(initial_frequency_hz, 1e-3), min_s, max_s);
+}
+
+double WarmupPolicy::CircuitSeconds(const PllCircuit& c, double initial_frequency_hz) const {
+  const double f = std::max(initial_frequency_hz, 1e-3);
+  return std::max(periods / f, kTimeConstants * SlowestSettlingTimeS(c, f));
 }
 
 namespace {
@@ -96,7 +102,7 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
 
 Experiment::Experiment(const Spec& spec, const std::vector<Profile>& profiles, std::uint64_t seed,
                        WarmupPolicy warmup)
-    : spec_(spec), seed_(seed) {
+    : spec_(spec), seed_(seed), warmup_(warmup) {
   const EncoderModel encoder = EncoderModel::FromSpec(spec, seed);
   // SIG's duty: channel A's for 1×; a doubler's SIG feeds PC2 only, which ignores it.
   sig_duty_ = encoder.multiplier == 1 ? encoder.duty_cycle : 0.5;
@@ -117,7 +123,10 @@ bool Experiment::ImperfectDisc() const {
 PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const {
   const PreparedProfile& q = prepared_.at(i);
   PllRunOptions o;
-  o.t_begin = Second(q.t_begin);
+  // A run that starts locked starts as late as the circuit allows, on the same edges; an unlocked
+  // start keeps the whole warm-up (its acquisition is what it measures).
+  const bool unlocked = !std::isnan(q.unlocked_vco_in);
+  o.t_begin = Second(unlocked ? q.t_begin : std::max(q.t_begin, -warmup_.CircuitSeconds(circuit, q.initial_frequency_hz)));
   o.t_end = Second(q.t_end);
   o.initial_frequency_hz = q.initial_frequency_hz;
   o.max_events = 50'000'000;

@@ -18,15 +18,25 @@
 namespace tachopll {
 
 /// How long a run holds r(0) before t = 0: the circuit starts locked at r(0) and settles into its
-/// periodic steady state in `periods` input periods at r(0), clamped to [min_s, max_s]. It
-/// depends on the profile only, not on the circuit, so that every candidate circuit of a design
-/// sees the same edges.
+/// periodic steady state. The experiment prepares its edges over `periods` input periods at
+/// r(0), clamped to [min_s, max_s] (Seconds: it depends on the profile only, so that every
+/// candidate circuit of a design sees the same edges). A run that starts locked begins at
+/// −min(Seconds, CircuitSeconds) on those edges: a fast loop forgets its start in far less than
+/// a second, and simulating the rest of the warm-up is most of a fast encoder's work.
 struct WarmupPolicy {
   double periods{30.0};
   double min_s{1.0};
   double max_s{10.0};
-  /// The warm-up (s) for a run whose encoder starts at `initial_frequency_hz`.
+  /// Slowest settling time constants a circuit's own warm-up spans (sim/loop_settling.hpp).
+  /// Measured on the samples' designs (stop 25): starting 5 of them before t = 0 instead of 4 s
+  /// gave every profile's RMSE to the last digit.
+  static constexpr double kTimeConstants = 8.0;
+  /// The warm-up (s) the experiment prepares for a run whose encoder starts at
+  /// `initial_frequency_hz`.
   double Seconds(double initial_frequency_hz) const;
+  /// The warm-up (s) circuit `c` needs from its locked start at `initial_frequency_hz`:
+  /// max(periods/f, kTimeConstants·SlowestSettlingTimeS(c, f)) (+∞ where that has no bound).
+  double CircuitSeconds(const PllCircuit& c, double initial_frequency_hz) const;
 };
 
 /// The unlocked start's VCO_IN: C2 charged to VDD, as when PC2 drove it up at power-up (the
@@ -151,6 +161,7 @@ class Experiment {
 
   Spec spec_;
   std::uint64_t seed_;
+  WarmupPolicy warmup_;
   double sig_duty_{0.5};
   std::vector<PreparedProfile> prepared_;
 };

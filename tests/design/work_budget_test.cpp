@@ -7,6 +7,7 @@
 #include "sim/encoder.hpp"
 #include "spec/input_error.hpp"
 #include "test_support.hpp"
+#include "window/frequency_window.hpp"
 
 namespace tachopll {
 
@@ -23,6 +24,20 @@ TEST_CASE("Work estimate of a constant-speed run, by hand") {
   CHECK(w.edges == Approx(4 * f * (10.0 + 30.0 / f)).epsilon(1e-9));
   CHECK(w.samples == Approx(50.0 * 10.0));
   CHECK(w.Seconds(1) == Approx(kSecondsPerRun + w.Events() / kEventsPerSecond));
+}
+
+TEST_CASE("Work estimate of a fast encoder's run counts the loop's own warm-up, by hand") {
+  // Fast AMR (1×): 500 holes on the motor, 7957.7 Hz per m/s; f_vmax = 8.08 Hz (its motor). A
+  // 1 s hold at 2 m/s (15915 Hz): the experiment prepares clamp(30/f, 1, 10) = 1 s of warm-up,
+  // but a run starts where its loop has settled, taken as 8 time constants of 1/(2π·f_vmax):
+  // 8/(2π·8.0804) = 0.15757 s (> 30/f = 1.9 ms). 4 edges per cycle over 1.15757 s.
+  const Spec s = LoadSpecFile(test::SourcePath("designs/fast-amr-500line.json"));
+  const double per_m = EncoderModel::FromSpec(s, 1).SigCyclesPerMetre();
+  const double f_vmax = ComputeFrequencyWindow(s).f_vmax.value();
+  CHECK(f_vmax == Approx(8.0804).epsilon(1e-4));
+  const Profile hold = Profile::Table("hold", {{0.0, 2.0}, {1.0, 2.0}}, Second(1.0));
+  const WorkEstimate w = EstimateRuns(s, {hold});
+  CHECK(w.edges == Approx(4 * 2.0 * per_m * (1.0 + 8.0 / (2 * 3.14159265358979 * f_vmax))).epsilon(1e-9));
 }
 
 TEST_CASE("The hang cases are refused before they start, naming what to change") {
