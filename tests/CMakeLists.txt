@@ -16,6 +16,7 @@ function(tachopll_add_test name label)
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
 
+tachopll_add_test(test_names_test unit test_names_test.cpp)
 tachopll_add_test(quantity_test unit units/quantity_test.cpp)
 tachopll_add_test(engineering_notation_test unit units/engineering_notation_test.cpp)
 tachopll_add_test(spec_json_test unit spec/spec_json_test.cpp)

@@ -208,6 +208,13 @@ Profile SquareOrTriangle(ProfileId id, const Spec& spec, double period) {
 // Runs at the lowest speed last 60 of its periods (the loop settles in a few tens), 2 … 20 s.
 double LowSpeedSeconds(const FrequencyWindow& w) { return std::clamp(60.0 / w.f_emin.value(), 2.0, 20.0); }
 
+// A hold at SIG frequency f: `longest` seconds, or 500 ADC samples and 60 periods of f where those
+// are shorter. A hold is steady, so its RMSE does not depend on its length (the run starts settled,
+// WarmupPolicy::CircuitSeconds); a fast encoder's second at top speed is over 10⁵ edges.
+double SteadyHoldSeconds(const Spec& spec, double f_hz, double longest) {
+  return std::min(longest, std::max(500.0 / spec.adc.sample_rate.value(), 60.0 / f_hz));
+}
+
 }  // namespace
 
 Profile LowSpeedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& w) {
@@ -314,9 +321,10 @@ Profile NamedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& w) {
                              {t8, mid}, {end, mid}},
                             Second(end), ProfileId::kReverse);
     }
-    case ProfileId::kHoldMaxSpeed:
-      return Profile::Table("hold-max-speed", {{0.0, vmax}, {1.0, vmax}}, Second(1.0),
-                            ProfileId::kHoldMaxSpeed);
+    case ProfileId::kHoldMaxSpeed: {
+      const double hold = SteadyHoldSeconds(spec, w.f_emax.value(), 1.0);
+      return Profile::Table("hold-max-speed", {{0.0, vmax}, {hold, vmax}}, Second(hold), ProfileId::kHoldMaxSpeed);
+    }
     case ProfileId::kStepMinSpeed:
     case ProfileId::kPhaseKickMinSpeed:
     case ProfileId::kUnlockedStart:
@@ -326,8 +334,8 @@ Profile NamedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& w) {
     case ProfileId::kCsv:
       break;
   }
-  return Profile::Table("hold-min-speed", {{0.0, vmin}, {2.0, vmin}}, Second(2.0),
-                        ProfileId::kHoldMinSpeed);
+  const double hold = SteadyHoldSeconds(spec, w.f_emin.value(), 2.0);
+  return Profile::Table("hold-min-speed", {{0.0, vmin}, {hold, vmin}}, Second(hold), ProfileId::kHoldMinSpeed);
 }
 
 namespace {

@@ -94,7 +94,8 @@ class Profile {
 std::vector<Profile> StandardProfiles(const Spec& spec, const FrequencyWindow& window);
 
 /// A named profile: square, triangle, chirp (the spec's or default), step, ramp, stop and the
-/// holds at the lowest and highest speed (documented in the README). kCsv has no default: it
+/// holds at the lowest and highest speed (documented in the README; hold-min-speed lasts 2 s and
+/// hold-max-speed 1 s, or max(500 ADC samples, 60 SIG periods) where that is shorter). kCsv has no default: it
 /// gives a hold at the lowest speed.
 Profile NamedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& window);
 

@@ -248,7 +248,7 @@ TEST_CASE("The bow: the chip's curvature lifts the centre of the usable range by
   }
 }
 
-TEST_CASE("Each chip states its usable VCO_IN range (ON K_VCO over VDD - 2 V; TI 1.1 V ... VCC - 0.9 V)") {
+TEST_CASE("Each chip states its usable VCO_IN range (ON K_VCO over VDD - 2 V, TI 1.1 V ... VCC - 0.9 V)") {
   CHECK(Cd4046b().UsableLow(Volt(5.0)).value() == 1.0);
   CHECK(Cd4046b().UsableHigh(Volt(12.0)).value() == 11.0);
   CHECK(Hc4046a().UsableLow(Volt(5.0)).value() == 1.1);

@@ -66,7 +66,7 @@ TEST_CASE("Method table: the PLL is built when it beats the best capture by more
   CHECK(fine.cost_class == "a 4096-line encoder");
 }
 
-TEST_CASE("Method table: a capture within 10 % of the PLL wins; the last interval is shown but never recommended") {
+TEST_CASE("Method table: a capture within 10 % of the PLL wins, the last interval is shown but never recommended") {
   // T full cycle 0.0105 against PLL 2x 0.010: 5 % higher, inside the 10 % margin. T last interval
   // 0.009 is lower still but rests on the duty being exactly ½.
   const MethodTable t = BuildMethodTable(Pioneer(), Runs(0.010, 0.014, 0.0105, 0.009, 0.001),

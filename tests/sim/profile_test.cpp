@@ -5,6 +5,7 @@
 
 #include "spec/input_error.hpp"
 #include "test_support.hpp"
+#include "window/frequency_window.hpp"
 
 namespace tachopll {
 
@@ -37,14 +38,14 @@ TEST_CASE("Chirp: mean + amplitude·sin(2π(f0·t + (f1 − f0)·t²/(2·T)))") 
   CHECK(p.Speed(Second(0)).value() == Approx(0.8));
 }
 
-TEST_CASE("Default profiles come from the speed range and f_vmax; named ones exist") {
+TEST_CASE("Default profiles come from the speed range and f_vmax, named ones exist") {
   Spec s = test::PioneerSpec();
   s.profiles = {};
   const FrequencyWindow w = ComputeFrequencyWindow(s);
   const std::vector<Profile> std_profiles = StandardProfiles(s, w);
   REQUIRE(std_profiles.size() == 3);
-  // Period 8/f_vmax = 7.92 s; square 0.1 + 0.15·1.5 = 0.325 m/s to 0.1 + 0.75·1.5 = 1.225 m/s.
-  CHECK(std_profiles[0].Speed(Second(0)).value() == Approx(0.325));
+  // Period 8/f_vmax = 7.92 s; square 0.2 + 0.15·1.4 = 0.41 m/s to 0.2 + 0.75·1.4 = 1.25 m/s.
+  CHECK(std_profiles[0].Speed(Second(0)).value() == Approx(0.41));
   CHECK(std_profiles[0].duration().value() == Approx(2.5 * 8 / 1.01005).epsilon(1e-4));
   for (const char* name : {"step", "ramp", "stop", "hold-min-speed", "hold-max-speed"}) {
     INFO(name);
@@ -63,7 +64,7 @@ TEST_CASE("Default profiles come from the speed range and f_vmax; named ones exi
   CHECK(reaches_zero);
   CHECK_FALSE(ProfileIdFromString("sawtooth").has_value());
   CHECK_FALSE(ProfileIdFromString("csv").has_value());  // a CSV is named by its file
-  CHECK(NamedProfile(ProfileId::kHoldMinSpeed, s, w).Speed(Second(1.0)).value() == 0.1);
+  CHECK(NamedProfile(ProfileId::kHoldMinSpeed, s, w).Speed(Second(1.0)).value() == 0.2);
 }
 
 TEST_CASE("CSV profiles: rows, header, errors with line numbers") {
@@ -84,6 +85,25 @@ TEST_CASE("CSV profiles: rows, header, errors with line numbers") {
   CHECK(problem("0,0.5\n2,1\n1,1\n") == "line 3: time goes backwards");
   CHECK(problem("0,0.5\n") == ": needs at least two rows");
   CHECK(problem("") == ": needs at least two rows");
+}
+
+TEST_CASE("The holds last 2 s and 1 s, or 500 ADC samples and 60 SIG periods where that is shorter") {
+  // Pioneer: 100 samples/s, so 500 samples take 5 s: the holds keep 2 s and 1 s.
+  const Spec p = test::PioneerSpec();
+  const FrequencyWindow wp = ComputeFrequencyWindow(p);
+  CHECK(NamedProfile(ProfileId::kHoldMinSpeed, p, wp).duration().value() == 2.0);
+  CHECK(NamedProfile(ProfileId::kHoldMaxSpeed, p, wp).duration().value() == 1.0);
+  // Fast AMR: 1000 samples/s; 60 periods of f_emin = 1591.5 Hz are 37.7 ms, of f_emax 3.8 ms:
+  // both holds last the 500 samples, 0.5 s.
+  const Spec f = LoadSpecFile(test::SourcePath("designs/fast-amr-500line.json"));
+  const FrequencyWindow wf = ComputeFrequencyWindow(f);
+  CHECK(wf.f_emin.value() == Approx(1591.55).epsilon(1e-4));
+  CHECK(NamedProfile(ProfileId::kHoldMinSpeed, f, wf).duration().value() == Approx(0.5));
+  CHECK(NamedProfile(ProfileId::kHoldMaxSpeed, f, wf).duration().value() == Approx(0.5));
+  // At 50 samples/s the lowest-speed hold's 500 samples would take 10 s: it keeps 2 s.
+  Spec slow = f;
+  slow.adc.sample_rate = Hertz(50.0);
+  CHECK(NamedProfile(ProfileId::kHoldMinSpeed, slow, wf).duration().value() == 2.0);
 }
 
 }  // namespace tachopll

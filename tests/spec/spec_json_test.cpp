@@ -224,7 +224,7 @@ TEST_CASE("Edit distance") {
 }
 
 
-TEST_CASE("A slot sensor takes its data sheet figures; a module takes none") {
+TEST_CASE("A slot sensor takes its data sheet figures, a module takes none") {
   const json slot{{"kind", "slot"},           {"led_forward_v", 1.6},    {"led_current_a", 0.02},
                   {"ctr_min", 0.05},          {"switching_time_s", 8e-6}, {"switching_load_ohm", 100}};
   const Spec s = Parse(With(kMinimal, "/encoder/sensor"_json_pointer, slot));

@@ -63,7 +63,7 @@ TEST_CASE("motion.bandwidth_hz overrides f_vmax") {
 
 namespace tachopll {
 
-TEST_CASE("A 2x or 4x front end multiplies SIG, the window and PC2's sample rate; the ripple stays at the disc's") {
+TEST_CASE("A 2x or 4x front end multiplies SIG, the window and PC2's sample rate, the ripple stays at the disc's") {
   Spec s;
   s.wheel.diameter = Metre(0.185);
   s.encoder.holes = 38;
