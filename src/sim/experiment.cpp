@@ -12,6 +12,8 @@ namespace {
 
 // An averaged sample's cost in averaged steps (its ripple series), for the choice of model.
 constexpr double kAveragedSampleCost = 5.0;
+// Input periods before a phase kick from which its runs are sampled densely.
+constexpr double kDenseLeadPeriods = 4.0;
 
 }  // namespace
 
@@ -131,6 +133,13 @@ PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const 
   o.initial_frequency_hz = q.initial_frequency_hz;
   o.max_events = 50'000'000;
   o.count_slips_from_s = q.score_from_s;
+  if (q.kick_s >= 0 && q.dense > 1) {
+    // The kick's runs are read densely from a few input periods before the kick (KickRinging's
+    // smoothing reaches one period back); before that only the ADC's instants matter (the
+    // profile's score). Both runs of a kick stride the same instants.
+    o.sparse_stride = q.dense;
+    o.dense_from_s = std::max(0.0, q.kick_s - kDenseLeadPeriods / std::max(q.initial_frequency_hz, 1e-9));
+  }
   if (!std::isnan(q.unlocked_vco_in)) {
     o.unlocked_vco_in = q.unlocked_vco_in >= kUnlockedAtVdd ? circuit.vdd.value() : q.unlocked_vco_in;
   }
@@ -151,13 +160,18 @@ const std::vector<EncoderEdge>& Experiment::EdgesOn(size_t i, std::uint64_t disc
 
 namespace {
 
-// Every `factor`-th sample of a dense run: the ADC's instants k/f_s.
+// The ADC's instants k/f_s of a dense run: every sample before its dense stretch (those are the
+// ADC's already), then every `factor`-th (the stretch begins at a multiple of factor).
 PllRunResult Decimated(PllRunResult run, int factor) {
   if (factor <= 1) return run;
   std::vector<PllSample> kept;
-  kept.reserve(run.samples.size() / static_cast<size_t>(factor) + 1);
-  for (size_t k = 0; k < run.samples.size(); k += static_cast<size_t>(factor)) kept.push_back(run.samples[k]);
+  const size_t begin = std::min(run.dense_begin, run.samples.size());
+  kept.reserve(begin + (run.samples.size() - begin) / static_cast<size_t>(factor) + 1);
+  kept.insert(kept.end(), run.samples.begin(), run.samples.begin() + static_cast<std::ptrdiff_t>(begin));
+  for (size_t k = begin; k < run.samples.size(); k += static_cast<size_t>(factor)) kept.push_back(run.samples[k]);
   run.samples = std::move(kept);
+  run.dense_begin = 0;
+  run.dense_begin_instant = 0;
   return run;
 }
 
@@ -222,13 +236,22 @@ Ringing Experiment::KickRinging(const PllRunResult& kicked, const PllRunResult& 
   // After the kick the disc's pattern runs `shift` ahead: the kicked reading at t compares with
   // the unkicked one at t + shift (before the kick, at t). Samples whose reference would lie past
   // the unkicked record's end are left out.
+  // Both runs are dense from the same instant (RunOptions): sample k of the stretch is at instant
+  // dense_begin_instant + k. Before the kick the two runs are the same run.
   const PreparedProfile& q = prepared_.at(i);
   const double ts = 1.0 / (spec_.adc.sample_rate.value() * q.dense), shift = q.KickShiftS();
-  const std::vector<double> reading = Speeds(kicked), plain = Speeds(unkicked);
+  const std::vector<double> all_reading = Speeds(kicked), all_plain = Speeds(unkicked);
+  const std::vector<double> reading(all_reading.begin() + static_cast<std::ptrdiff_t>(std::min(kicked.dense_begin, all_reading.size())),
+                                    all_reading.end());
+  const std::vector<double> plain(all_plain.begin() + static_cast<std::ptrdiff_t>(std::min(unkicked.dense_begin, all_plain.size())),
+                                  all_plain.end());
+  const double first = static_cast<double>(kicked.dense_begin_instant);
+  const double plain_first = static_cast<double>(unkicked.dense_begin_instant);
   std::vector<double> times, measured, reference;
   for (size_t k = 0; k < reading.size(); ++k) {
-    const double t = static_cast<double>(k) * ts;
-    const double at = (t >= q.kick_s ? t + shift : t) / ts;
+    const double t = (first + static_cast<double>(k)) * ts;
+    const double at = (t >= q.kick_s ? t + shift : t) / ts - plain_first;
+    if (at < 0) continue;
     const size_t j = static_cast<size_t>(at);
     if (j + 1 >= plain.size()) break;
     times.push_back(t);

@@ -32,7 +32,8 @@ class PllRun {
         out_offset_(filter.OutputGain() * circuit.demod_offset.value()),
         phase_step_(pc1_ ? 0.5 : 1.0),
         max_events_(options.max_events),
-        count_from_(std::max(options.count_slips_from_s, 0.0)) {
+        count_from_(std::max(options.count_slips_from_s, 0.0)),
+        stride_(std::max(options.sparse_stride, 1)) {
     Start(options);
   }
 
@@ -73,6 +74,8 @@ class PllRun {
   const double phase_step_;
   const long max_events_;
   const double count_from_;  // slips and XOR margins are counted at SIG rises from here
+  const long stride_;        // before dense_index_, only instants that are multiples of it
+  long dense_index_{0};      // the first instant sampled densely (a multiple of stride_)
 
   LoopFilterModel::Vector x_;
   DriveMode mode_{DriveMode::kLow};
@@ -105,7 +108,12 @@ void PllRun::Start(const PllRunOptions& options) {
   BeginSegment(t_begin, theta);
   target_ = (std::floor(theta / phase_step_) + 1.0) * phase_step_;
   last_sample_ = static_cast<long>(std::floor(t_end_ * fs_ + 1e-9));
-  result_.samples.reserve(static_cast<size_t>(std::max(last_sample_ + 1, 0L)));
+  if (stride_ > 1) {
+    const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs_ / static_cast<double>(stride_) - 1e-9);
+    dense_index_ = std::min(static_cast<long>(first) * stride_, last_sample_ + 1);
+  }
+  result_.dense_begin_instant = dense_index_;
+  result_.samples.reserve(static_cast<size_t>(std::max(dense_index_ / stride_ + last_sample_ + 1 - dense_index_, 0L)));
   result_.min_phase_margin_rad = kNever;
 }
 
@@ -199,6 +207,7 @@ void PllRun::SkipFallingEdges() {
 // An ADC sample: the state at t_sample, the demodulator offset, quantisation, calibration.
 void PllRun::OnSample(double t_sample) {
   ++result_.events;
+  if (sample_index_ == dense_index_) result_.dense_begin = result_.samples.size();
   const LoopFilterModel::Vector xs = seg_.State(t_sample - t_seg_);
   PllSample s;
   s.t = t_sample;
@@ -213,6 +222,8 @@ void PllRun::OnSample(double t_sample) {
   s.speed = c_.calibration.Speed(vq);
   result_.samples.push_back(s);
   ++sample_index_;
+  // Before the dense stretch only the ADC's instants: the event loop never stops at the others.
+  while (sample_index_ < dense_index_ && sample_index_ % stride_ != 0) ++sample_index_;
 }
 
 // The event loop: at each step the earliest of the next encoder edge, ADC sample and t_end is
@@ -245,6 +256,7 @@ PllRunResult PllRun::Run() {
     }
   }
   if (!std::isfinite(result_.min_phase_margin_rad)) result_.min_phase_margin_rad = 0.0;
+  if (dense_index_ > last_sample_) result_.dense_begin = result_.samples.size();
   result_.status = SimulationStatus::kReachedEnd;
   result_.message = fmt::format("reached t = {:.6g} s: {} events ({} encoder edges, {} VCO edges), "
                                 "{} cycle slips",

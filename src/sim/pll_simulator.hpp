@@ -31,6 +31,12 @@ struct PllRunOptions {
   double unlocked_vco_in{std::numeric_limits<double>::quiet_NaN()};
   /// Slips and the XOR's phase margin are counted from here (≥ 0).
   double count_slips_from_s{0.0};
+  /// A run sampled densely only where it is read densely (a phase kick's response): before the
+  /// sample instant k/f_s ≥ dense_from_s that is a multiple of sparse_stride, only the instants
+  /// k that are multiples of sparse_stride are sampled (the ADC's, when f_s is sparse_stride
+  /// times its rate). 1: every instant (the default).
+  int sparse_stride{1};
+  double dense_from_s{0.0};
 };
 
 enum class SimulationStatus { kReachedEnd, kFailed };
@@ -53,6 +59,11 @@ struct PllRunResult {
   /// The largest phase error |e − centre| seen at a SIG rising edge (cycles): a slip happens at
   /// 1, so 1 − this is the run's margin against slipping.
   double max_phase_error_cycles{0.0};
+  /// samples[dense_begin] is at instant dense_begin_instant/f_s, the first dense one
+  /// (PllRunOptions::sparse_stride); every sample from there on is at the next instant. 0 and 0
+  /// for a run sampled at every instant.
+  size_t dense_begin{0};
+  long dense_begin_instant{0};
   bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }
 };
 

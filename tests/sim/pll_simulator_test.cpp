@@ -74,6 +74,38 @@ TEST_CASE("Locked at a constant frequency, VCO_IN sits where the VCO runs at the
   }
 }
 
+TEST_CASE("A run sampled sparsely before its dense stretch reads as the dense run at every instant it keeps") {
+  // 1 kHz ADC, 4x dense: instants k/4000 s. Before the dense stretch (from 0.75 s, instant 3000, a
+  // multiple of 4) only every 4th instant, the ADC's; from it on, every instant.
+  for (PhaseComparator pc : {PhaseComparator::kPc1, PhaseComparator::kPc2}) {
+    PllCircuit c = pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit();
+    c.adc.sample_rate = Hertz(4000.0);
+    const std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -40, 80);
+    PllRunOptions o;
+    o.t_begin = Second(-1.0);
+    o.t_end = Second(1.5);
+    o.initial_frequency_hz = 40.0;
+    const PllRunResult dense = PllSimulator(c).Run(edges, o);
+    o.sparse_stride = 4;
+    o.dense_from_s = 0.7499;  // rounds up to the next multiple of 4: instant 3000
+    const PllRunResult sparse = PllSimulator(c).Run(edges, o);
+    INFO(static_cast<int>(pc));
+    REQUIRE(dense.samples.size() == 6001);
+    CHECK(sparse.dense_begin_instant == 3000);
+    CHECK(sparse.dense_begin == 750);
+    REQUIRE(sparse.samples.size() == 750 + 3001);
+    for (size_t k = 0; k < sparse.samples.size(); ++k) {
+      const size_t instant = k < 750 ? 4 * k : 3000 + (k - 750);
+      INFO(k);
+      REQUIRE(sparse.samples[k].t == dense.samples[instant].t);
+      // The same trajectory: the VCO edges it solves for differ only by the solver's tolerance.
+      CHECK(sparse.samples[k].vco_in == Approx(dense.samples[instant].vco_in).margin(1e-9));
+    }
+    CHECK(sparse.events < dense.events);
+    CHECK(sparse.vco_edges == dense.vco_edges);
+  }
+}
+
 TEST_CASE("PC2 reads only SIG's rising edges: the duty changes no sample, from an unlocked start too") {
   // PC2 is edge-triggered (pll_simulator.hpp): SIG's falling edges are counted but change nothing,
   // so a 20 % and an 80 % duty give the same run. From VCO_IN at VDD the loop first pumps down,
