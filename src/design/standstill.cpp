@@ -172,9 +172,17 @@ StandstillDesign DesignStandstill(const Spec& spec, const CircuitDesign& design,
 
   // The hold at the lowest speed sizes the timeout; the stop and the reverse run (two stops,
   // the second after a backward leg) size the hold-off and check both.
-  const Experiment ex(spec,
-                      {NamedProfile(ProfileId::kHoldMinSpeed, spec, w), NamedProfile(ProfileId::kStop, spec, w),
-                       NamedProfile(ProfileId::kReverse, spec, w)},
+  // The hold spans at least 1.1 turns of the encoder, so that every hole's gap is in it (the design
+  // experiment's hold can be shorter for a fast encoder, NamedProfile).
+  const Profile named_hold = NamedProfile(ProfileId::kHoldMinSpeed, spec, w);
+  const double turn = spec.encoder.holes * Multiplier(spec.pll.front_end) / w.f_emin.value();
+  const double hold_s = std::max(named_hold.duration().value(), 1.1 * turn);
+  const Profile hold_profile =
+      hold_s > named_hold.duration().value()
+          ? Profile::Table("hold-min-speed", {{0.0, spec.motion.min_speed.value()}, {hold_s, spec.motion.min_speed.value()}},
+                           Second(hold_s), ProfileId::kHoldMinSpeed)
+          : named_hold;
+  const Experiment ex(spec, {hold_profile, NamedProfile(ProfileId::kStop, spec, w), NamedProfile(ProfileId::kReverse, spec, w)},
                       seed);
   const PllCircuit circuit = BuildCircuit(spec, design);
   // The timeout: above the longest interval at the lowest speed at its low corner, so that a

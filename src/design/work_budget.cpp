@@ -45,9 +45,10 @@ double WorkEstimate::Seconds(int threads) const {
 
 WorkEstimate EstimateRuns(const Spec& spec, const std::vector<Profile>& profiles) {
   const double cycles_per_m = EncoderModel::FromSpec(spec, 1).SigCyclesPerMetre();
-  // A run starts as late as its circuit allows (WarmupPolicy::CircuitSeconds). The circuit is not
-  // known yet: its loop is taken to settle in 1/(2π·f_vmax), the slowest a loop that follows the
-  // motion can be, so the estimate errs long.
+  // A run that starts locked starts as late as its circuit allows (WarmupPolicy::CircuitSeconds).
+  // The circuit is not known yet: its loop is taken to settle in 1/(2π·f_vmax), as a loop that
+  // follows the motion roughly must (an estimate, not a bound: a slower loop is capped at the
+  // prepared warm-up, which the estimate then undercounts).
   const double loop_tau = 1.0 / (2 * kPi * std::max(ComputeFrequencyWindow(spec).f_vmax.value(), 1e-9));
   WorkEstimate w;
   for (const Profile& p : profiles) {
@@ -58,8 +59,11 @@ WorkEstimate EstimateRuns(const Spec& spec, const std::vector<Profile>& profiles
     const double v0 = p.Speed(Second(0.0)).value();
     const WarmupPolicy policy;
     const double f0 = v0 * cycles_per_m;
-    const double warmup = std::min(policy.Seconds(f0), std::max(policy.periods / std::max(f0, 1e-3),
-                                                                WarmupPolicy::kTimeConstants * loop_tau));
+    // The unlocked start keeps its whole warm-up (Experiment::RunStartS).
+    const double warmup = p.id() == ProfileId::kUnlockedStart
+                              ? policy.Seconds(f0)
+                              : std::min(policy.Seconds(f0), std::max(policy.periods / std::max(f0, 1e-3),
+                                                                      WarmupPolicy::kTimeConstants * loop_tau));
     // Two edges per cycle from the encoder and two from the VCO.
     w.edges += 4.0 * cycles_per_m * (mean * duration + v0 * warmup);
     w.samples += spec.adc.sample_rate.value() * duration;

@@ -122,13 +122,18 @@ bool Experiment::ImperfectDisc() const {
   return spec_.encoder.hole_position_error_rad > 0.0 || spec_.encoder.edge_jitter.value() > 0.0;
 }
 
+double Experiment::RunStartS(const PllCircuit& circuit, size_t i) const {
+  const PreparedProfile& q = prepared_.at(i);
+  // A run that starts locked starts as late as the circuit allows, on the same edges; an unlocked
+  // start keeps the whole warm-up (its acquisition is what it measures).
+  if (!std::isnan(q.unlocked_vco_in)) return q.t_begin;
+  return std::max(q.t_begin, -warmup_.CircuitSeconds(circuit, q.initial_frequency_hz));
+}
+
 PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const {
   const PreparedProfile& q = prepared_.at(i);
   PllRunOptions o;
-  // A run that starts locked starts as late as the circuit allows, on the same edges; an unlocked
-  // start keeps the whole warm-up (its acquisition is what it measures).
-  const bool unlocked = !std::isnan(q.unlocked_vco_in);
-  o.t_begin = Second(unlocked ? q.t_begin : std::max(q.t_begin, -warmup_.CircuitSeconds(circuit, q.initial_frequency_hz)));
+  o.t_begin = Second(RunStartS(circuit, i));
   o.t_end = Second(q.t_end);
   o.initial_frequency_hz = q.initial_frequency_hz;
   o.max_events = 50'000'000;
@@ -187,6 +192,9 @@ Experiment::Run Experiment::RunProfile(const PllCircuit& circuit, size_t i, std:
   out.score = Score(out.pll, i);
   if (q.kick_s >= 0) {
     out.plain_dense = PllSimulator(dense).Run(EdgesOn(i, disc_seed, false, storage), RunOptions(circuit, i));
+    // Without its reference run the kick's response is not measured: the run does not count as
+    // locked (the bound on work stopped it).
+    if (out.plain_dense.status != SimulationStatus::kReachedEnd) out.score.locked = false;
     out.score.ringing = KickRinging(raw, out.plain_dense, i);
     out.kicked_dense = raw;
   }
@@ -220,7 +228,7 @@ bool Experiment::AveragedPays(const PllCircuit& circuit, size_t i) const {
   if (!v.valid) return false;
   // A step costs about what two exact events do (an encoder edge and a VCO edge, one SIG edge's
   // worth), a sample with its ripple series about kAveragedSampleCost steps (bench/fidelity_bench).
-  const double steps = (q.t_end - q.t_begin) / v.step_s;
+  const double steps = (q.t_end - RunStartS(circuit, i)) / v.step_s;
   const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
   return steps + kAveragedSampleCost * samples < static_cast<double>(q.edges.size());
 }

@@ -28,8 +28,9 @@ struct WarmupPolicy {
   double min_s{1.0};
   double max_s{10.0};
   /// Slowest settling time constants a circuit's own warm-up spans (sim/loop_settling.hpp).
-  /// Measured on the samples' designs (stop 25): starting 5 of them before t = 0 instead of 4 s
-  /// gave every profile's RMSE to the last digit.
+  /// Measured on the samples' designs (stop 25): starting 10 of them before t = 0 instead of 4 s
+  /// gave every profile's RMSE to the last digit, 5 of them all but one (the two-channel kit's
+  /// chirp, by 2e-5 relative).
   static constexpr double kTimeConstants = 8.0;
   /// The warm-up (s) the experiment prepares for a run whose encoder starts at
   /// `initial_frequency_hz`.
@@ -48,7 +49,7 @@ inline constexpr double kUnlockedAtVdd = 1e300;
 /// [0, duration].
 struct PreparedProfile {
   Profile profile;
-  double t_begin{0.0};  ///< start of the warm-up (< 0)
+  double t_begin{0.0};  ///< start of the prepared warm-up (< 0); a run starts at RunStartS
   double t_end{0.0};    ///< the profile's duration
   double initial_frequency_hz{0.0};
   MotorTrajectory motion;
@@ -61,9 +62,11 @@ struct PreparedProfile {
   double kick_s{-1.0}, kick_cycles{0.0};
   /// The kick's time shift kick_cycles/f(0) (s); 0 without a kick. The motion and the edges run
   /// this much past t_end, so the shifted edges still reach t_end.
-  /// A kick profile runs at `dense` × the ADC's rate (≥ 8 samples per encoder period), so that
-  /// its ringing is the loop's and not the ADC's alias of the comparator ripple; its metrics
-  /// are taken on every dense-th sample (the ADC's instants). 1 for every other profile.
+  /// A kick profile's runs are sampled at `dense` × the ADC's rate (≥ 8 samples per encoder
+  /// period) from a few input periods before the kick on, so that its ringing is the loop's and
+  /// not the ADC's alias of the comparator ripple, and at the ADC's instants before that
+  /// (PllRunOptions::sparse_stride); its metrics are taken at the ADC's instants. 1 for every
+  /// other profile.
   int dense{1};
   double KickShiftS() const { return kick_s >= 0 ? kick_cycles / std::max(initial_frequency_hz, 1e-9) : 0.0; }
   /// unlocked-start: the run starts out of lock with VCO_IN (C2) at this voltage (NaN: locked).
@@ -119,15 +122,20 @@ class Experiment {
   struct Run {
     PllRunResult pll;     ///< at the ADC's instants in [0, t_end]
     ProfileScore score;   ///< against the truth (see Score)
-    /// A kick profile's dense runs, kicked and not (PreparedProfile::dense); empty otherwise.
+    /// A kick profile's runs, kicked and not, dense from PllRunResult::dense_begin on
+    /// (PreparedProfile::dense); empty otherwise.
     PllRunResult kicked_dense, plain_dense;
   };
-  /// The PLL on profile i's edges from its locked start at t_begin to t_end, scored. With
+  /// The PLL on profile i's edges from its locked start at RunStartS to t_end, scored; a run
+  /// whose kick reference (the run without the kick) fails is scored out of lock. With
   /// `disc_seed` (≠ seed()): on another disc of the same design, the encoder's hole errors and
   /// jitter drawn with it over the same motion (a perfect disc: the stored edges). A phase-kick
   /// profile's ringing is measured against the same circuit on the same disc without the kick
   /// (the disc's own pattern is not the response), both sampled densely (PreparedProfile::dense).
   Run RunProfile(const PllCircuit& circuit, size_t i) const { return RunProfile(circuit, i, seed_); }
+  /// Where circuit `circuit`'s run of profile i starts (s, ≤ 0): max(t_begin,
+  /// −WarmupPolicy::CircuitSeconds) from a locked start, t_begin for an unlocked one.
+  double RunStartS(const PllCircuit& circuit, size_t i) const;
   Run RunProfile(const PllCircuit& circuit, size_t i, std::uint64_t disc_seed) const;
   /// Profile i on the averaged model (AveragedPllSimulator, the nominal disc), scored as
   /// RunProfile scores (a kick's ringing against the averaged unkicked run); nullopt where the

@@ -4,8 +4,8 @@
 
 namespace tachopll {
 
-/// The slowest time constant (s) of the locked loop's small-signal response at SIG frequency
-/// f_hz, the loop's closed-loop modes and the post-filter's sections alike: how long a run
+/// A settling time constant (s) of the locked loop's small-signal response at SIG frequency
+/// f_hz, the loop's closed-loop modes and the post-filter's sections together: how long a run
 /// started in the ideal locked state takes to forget that start (the ripple's mean, the
 /// comparator's true lock point, a leakage's offset and the disc's pattern switched on at once).
 ///
@@ -14,12 +14,13 @@ namespace tachopll {
 ///   PC1 (XOR, a voltage source of gain K_d = VDD/π V/rad through the filter; the datasheets'
 ///     model): τ_sum·s² + (1 + K·τ2)·s + K = 0, K = K_d·K_v (1/s), τ_sum = τ1 + τ2;
 ///   PC2 (3-state: it pumps a current through R and floats in between, so C2 does not relax
-///     through R3 as a voltage-mode model assumes; the smaller of the pump-up and pump-down
-///     currents, conservatively): C2·s² + K_i·K_v·R4·C2·s + K_i·K_v = 0,
-///     K_i = min(V, VDD − V)/(2π·R) (A/rad).
-/// The slowest mode decays at σ = the smallest |Re s| of the two roots; each post section at
-/// 1/τ_k. Returns max(1/σ, τ_k), or +∞ where the loop has no damping (PC2 with the RC filter,
-/// a VCO at its rail, K ≤ 0).
+///     through R3 as a voltage-mode model assumes): C2·s² + K_i·K_v·R4·C2·s + K_i·K_v = 0 with
+///     the pump-up current, K_i = (VDD − V)/(2π·R) A/rad, and with the pump-down one, V/(2π·R);
+///     the slower of the two.
+/// The loop's term is 1/σ, σ the smallest decay rate of its roots; each post section adds its
+/// τ_k (a sum, so that sections of near-equal τ, a double pole, stay covered). Returns the
+/// sum, or +∞ where the loop has no damping or no gain (PC2 with the RC filter, PC2 with VCO_IN
+/// at a rail, K ≤ 0).
 double SlowestSettlingTimeS(const PllCircuit& c, double f_hz);
 
 }  // namespace tachopll

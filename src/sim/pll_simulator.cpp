@@ -75,7 +75,7 @@ class PllRun {
   const long max_events_;
   const double count_from_;  // slips and XOR margins are counted at SIG rises from here
   const long stride_;        // before dense_index_, only instants that are multiples of it
-  long dense_index_{0};      // the first instant sampled densely (a multiple of stride_)
+  long dense_index_{0};      // the first instant sampled densely: a multiple of stride_, or last_sample_ + 1
 
   LoopFilterModel::Vector x_;
   DriveMode mode_{DriveMode::kLow};
@@ -109,11 +109,16 @@ void PllRun::Start(const PllRunOptions& options) {
   target_ = (std::floor(theta / phase_step_) + 1.0) * phase_step_;
   last_sample_ = static_cast<long>(std::floor(t_end_ * fs_ + 1e-9));
   if (stride_ > 1) {
-    const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs_ / static_cast<double>(stride_) - 1e-9);
-    dense_index_ = std::min(static_cast<long>(first) * stride_, last_sample_ + 1);
+    // In double until it is known to fit (a NaN or huge dense_from_s: no dense stretch).
+    const double end = static_cast<double>(std::max(last_sample_ + 1, 0L));
+    const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs_ / static_cast<double>(stride_) - 1e-9) *
+                         static_cast<double>(stride_);
+    dense_index_ = first >= 0.0 && first < end ? static_cast<long>(first) : static_cast<long>(end);
   }
   result_.dense_begin_instant = dense_index_;
-  result_.samples.reserve(static_cast<size_t>(std::max(dense_index_ / stride_ + last_sample_ + 1 - dense_index_, 0L)));
+  // The sparse instants 0, s, 2s, … before dense_index_, then every one up to last_sample_.
+  result_.samples.reserve(
+      static_cast<size_t>(std::max((dense_index_ + stride_ - 1) / stride_ + last_sample_ + 1 - dense_index_, 0L)));
   result_.min_phase_margin_rad = kNever;
 }
 
@@ -232,6 +237,7 @@ void PllRun::OnSample(double t_sample) {
 PllRunResult PllRun::Run() {
   while (true) {
     if (result_.events > max_events_) {
+      if (sample_index_ < dense_index_) result_.dense_begin = result_.samples.size();  // never reached
       result_.status = SimulationStatus::kFailed;
       result_.message = fmt::format("stopped after {} events at t = {:.6g} s (the bound on work)",
                                     result_.events, t_seg_);
@@ -256,7 +262,7 @@ PllRunResult PllRun::Run() {
     }
   }
   if (!std::isfinite(result_.min_phase_margin_rad)) result_.min_phase_margin_rad = 0.0;
-  if (dense_index_ > last_sample_) result_.dense_begin = result_.samples.size();
+  if (sample_index_ <= dense_index_ && dense_index_ > last_sample_) result_.dense_begin = result_.samples.size();
   result_.status = SimulationStatus::kReachedEnd;
   result_.message = fmt::format("reached t = {:.6g} s: {} events ({} encoder edges, {} VCO edges), "
                                 "{} cycle slips",

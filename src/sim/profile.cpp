@@ -208,11 +208,14 @@ Profile SquareOrTriangle(ProfileId id, const Spec& spec, double period) {
 // Runs at the lowest speed last 60 of its periods (the loop settles in a few tens), 2 … 20 s.
 double LowSpeedSeconds(const FrequencyWindow& w) { return std::clamp(60.0 / w.f_emin.value(), 2.0, 20.0); }
 
-// A hold at SIG frequency f: `longest` seconds, or 500 ADC samples and 60 periods of f where those
-// are shorter. A hold is steady, so its RMSE does not depend on its length (the run starts settled,
-// WarmupPolicy::CircuitSeconds); a fast encoder's second at top speed is over 10⁵ edges.
+// A hold at SIG frequency f: `longest` seconds, or, where that is shorter, 500 ADC samples, 60
+// periods of f and one turn of the encoder (holes × the front end's multiplier periods: the
+// disc's hole errors repeat once a turn, so the RMSE sees every hole). A hold is steady and the
+// run starts settled (WarmupPolicy::CircuitSeconds), so over whole turns of the disc its RMSE
+// hardly depends on its length; a fast encoder's second at top speed is over 10⁵ edges.
 double SteadyHoldSeconds(const Spec& spec, double f_hz, double longest) {
-  return std::min(longest, std::max(500.0 / spec.adc.sample_rate.value(), 60.0 / f_hz));
+  const double turn = spec.encoder.holes * Multiplier(spec.pll.front_end) / f_hz;
+  return std::min(longest, std::max({500.0 / spec.adc.sample_rate.value(), 60.0 / f_hz, turn}));
 }
 
 }  // namespace

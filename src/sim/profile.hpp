@@ -20,8 +20,8 @@ enum class ProfileId {
   kStep,          ///< one step up across most of the speed range
   kRamp,          ///< up and down at the spec's acceleration limits
   kStop,          ///< down to standstill and back
-  kHoldMinSpeed,  ///< 2 s at the lowest speed (PC2 samples least often there)
-  kHoldMaxSpeed,  ///< 1 s at the highest speed (the VCO's top, the ripple)
+  kHoldMinSpeed,  ///< 2 s (or shorter, NamedProfile) at the lowest speed (PC2 samples least often there)
+  kHoldMaxSpeed,  ///< 1 s (or shorter, NamedProfile) at the highest speed (the VCO's top, the ripple)
   kStepMinSpeed,  ///< lowest → twice the lowest → lowest: the loop's large-signal steps where it is weakest
   kPhaseKickMinSpeed,  ///< the lowest speed held, the disc's phase kicked by ¼ cycle: ringing, slips
   kUnlockedStart,  ///< mid speed, started out of lock with VCO_IN at VDD (power-up): the ADC's worst
@@ -95,7 +95,8 @@ std::vector<Profile> StandardProfiles(const Spec& spec, const FrequencyWindow& w
 
 /// A named profile: square, triangle, chirp (the spec's or default), step, ramp, stop and the
 /// holds at the lowest and highest speed (documented in the README; hold-min-speed lasts 2 s and
-/// hold-max-speed 1 s, or max(500 ADC samples, 60 SIG periods) where that is shorter). kCsv has no default: it
+/// hold-max-speed 1 s, or max(500 ADC samples, 60 SIG periods, one turn of the encoder) where
+/// that is shorter). kCsv has no default: it
 /// gives a hold at the lowest speed.
 Profile NamedProfile(ProfileId id, const Spec& spec, const FrequencyWindow& window);
 

@@ -70,6 +70,7 @@ ScenarioResult RunScenario(const Experiment& experiment, size_t i, const PllCirc
   r.truth = q.truth;
   r.warmup_s = -q.t_begin;
   if (options.pll) {
+    r.warmup_s = -experiment.RunStartS(circuit, i);  // what the PLL's run simulated
     Experiment::Run run = experiment.RunProfile(circuit, i);
     r.pll = std::move(run.pll);
     r.score = std::move(run.score);

@@ -45,10 +45,27 @@ TEST_CASE("a PC2 lag-lead loop settles at K_i·K_v·R4/2 with the smaller pump c
   CHECK(SlowestSettlingTimeS(c, 20.0) > SlowestSettlingTimeS(c, 50.0));
 }
 
-TEST_CASE("a post-filter section slower than the loop sets the settling time") {
+TEST_CASE("an overdamped PC2 loop settles at the slow root of the larger pump current") {
+  // Linear VCO 16.346 Hz/V from 4.904 Hz on 5 V; R3 = 1 kΩ, R4 = 100 kΩ, C2 = 10 µF (τ2 = 1 s).
+  // At 20 Hz V = 0.92453 V: down (V) and up (VDD − V = 4.07547 V) currents per rad over
+  // 2π·101 kΩ, K = drive·16.346/101000: 1.4962e-4 and 6.5957e-4 /s.
+  // C2·s² + K·R4·C2·s + K = 0, b = K·1 s: down  b = 1.4962e-4, disc = b² − 4e-5·b = −5.76e-9 < 0:
+  // 1/σ = 2a/b = 2e-5/1.4962e-4 = 0.13367 s; up b = 6.5957e-4: disc = 4.350e-7 − 2.638e-8 > 0,
+  // slow root 2k/(b + √disc) = 1.31914e-3/(6.5957e-4 + 6.3952e-4) = 1.0155 /s: 0.98477 s, the
+  // slower (the smaller current alone would say 0.134 s).
+  PllCircuit c = KnownAnswerPc2Circuit();
+  c.filter.r3 = Ohm(1e3);
+  c.filter.r4 = Ohm(100e3);
+  c.filter.c2 = Farad(10e-6);
+  CHECK(SlowestSettlingTimeS(c, 20.0) == Approx(0.98477).epsilon(1e-3));
+}
+
+TEST_CASE("the post-filter sections add their time constants to the loop's") {
+  // A cascade's slowest tail is bounded by the sum, also for a double pole (sections of equal τ).
   PllCircuit c = KnownAnswerCircuit();
   c.filter.post.push_back({Ohm(1e6), Farad(1e-6)});  // 1 s
-  CHECK(SlowestSettlingTimeS(c, 50.0) == Approx(1.0));
+  c.filter.post.push_back({Ohm(1e6), Farad(1e-6)});  // 1 s again
+  CHECK(SlowestSettlingTimeS(c, 50.0) == Approx(2 * 100e3 * 795.8e-9 + 2.0));
 }
 
 TEST_CASE("a loop without damping or gain has no settling bound") {
@@ -90,6 +107,36 @@ void CheckWarmupOnDesign(const std::string& name, double& shortest_fraction) {
 }
 
 }  // namespace
+
+TEST_CASE("a kick's ringing from its sparse-then-dense runs is the one from fully dense runs") {
+  // The fast AMR's design: the kick's runs are dense only from 4 input periods before the kick
+  // (Experiment::RunProfile); the same runs dense throughout, read by the same KickRinging,
+  // must give the same ringing (the index mapping of the dense stretch).
+  const LoadedDesign loaded = LoadDesignFile(SourcePath("reports/fast-amr-500line/design.json"), ChipLibrary::Builtin());
+  const FrequencyWindow w = ComputeFrequencyWindow(loaded.spec);
+  const Experiment ex(loaded.spec, DesignProfiles(loaded.spec, w), 1);
+  const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+  const size_t i = *ex.Find(ProfileId::kPhaseKickMinSpeed);
+  const PreparedProfile& q = ex.at(i);
+  REQUIRE(q.dense > 1);
+  const Experiment::Run run = ex.RunProfile(circuit, i);
+  CHECK(run.kicked_dense.dense_begin > 0);
+  CHECK(run.kicked_dense.dense_begin_instant == run.plain_dense.dense_begin_instant);
+  PllCircuit dense = circuit;
+  dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
+  PllRunOptions o;
+  o.t_begin = Second(ex.RunStartS(circuit, i));
+  o.t_end = Second(q.t_end);
+  o.initial_frequency_hz = q.initial_frequency_hz;
+  const PllRunResult kicked = PllSimulator(dense).Run(q.edges, o);
+  const PllRunResult plain = PllSimulator(dense).Run(q.unkicked_edges, o);
+  CHECK(kicked.samples.size() > run.kicked_dense.samples.size());
+  const Ringing full = ex.KickRinging(kicked, plain, i);
+  const Ringing& sparse = run.score.ringing;
+  CHECK(sparse.peak_m_s == Approx(full.peak_m_s).epsilon(1e-6));
+  CHECK(sparse.settle_s == Approx(full.settle_s).margin(1e-9));
+  CHECK(sparse.damping == Approx(full.damping).epsilon(1e-6));
+}
 
 TEST_CASE("a run from the circuit's own warm-up scores as one from 4 s before t = 0") {
   // The hobby kit's loop is the slowest of the samples (PC2 settling 0.3-0.4 s: its warm-up is

@@ -103,6 +103,23 @@ TEST_CASE("A run sampled sparsely before its dense stretch reads as the dense ru
     }
     CHECK(sparse.events < dense.events);
     CHECK(sparse.vco_edges == dense.vco_edges);
+    // A dense stretch from 0 is the dense run; one past the end (or NaN) leaves the ADC's instants.
+    o.dense_from_s = 0.0;
+    const PllRunResult from_zero = PllSimulator(c).Run(edges, o);
+    CHECK(from_zero.samples.size() == dense.samples.size());
+    CHECK(from_zero.dense_begin == 0);
+    for (double beyond : {10.0, std::nan("")}) {
+      o.dense_from_s = beyond;
+      const PllRunResult none = PllSimulator(c).Run(edges, o);
+      CHECK(none.samples.size() == 1501);  // instants 0, 4, …, 6000
+      CHECK(none.dense_begin == none.samples.size());
+    }
+    // Stopped by the bound on work before the dense stretch: no sample is marked dense.
+    o.dense_from_s = 0.7499;
+    o.max_events = 500;
+    const PllRunResult stopped = PllSimulator(c).Run(edges, o);
+    REQUIRE(stopped.status == SimulationStatus::kFailed);
+    CHECK(stopped.dense_begin == stopped.samples.size());
   }
 }
 
