@@ -38,19 +38,19 @@ struct SearchOutcome {
   std::vector<Alternative> pool;
 };
 
-// Optimises every topology: one thread per topology while there are enough; the snapping inside
-// uses what is left.
+// Optimises every topology, one after the other, each on all the threads: a candidate's runs go
+// side by side (DesignCost), and so do the E-series sets. One thread per topology left a core
+// idle: three topologies on two cores, or a 1x front end's three beside a 2x front end's one,
+// took 0.62 of the sequential time on the fast AMR where the runs side by side take about half.
 SearchOutcome OptimiseTopologies(const DesignContext& c, const std::vector<Topology>& topologies,
                                  const DesignOptions& options) {
   const SearchBudget budget{options.global_evaluations, options.local_evaluations, options.seed,
                            options.search_fidelity};
   std::vector<Candidate> found(topologies.size());
   std::vector<std::vector<Alternative>> pools(topologies.size());
-  const int outer = std::min<int>(options.threads, static_cast<int>(topologies.size()));
-  ParallelFor(static_cast<int>(topologies.size()), outer, [&](int i) {
-    const size_t k = static_cast<size_t>(i);
-    found[k] = OptimiseTopology(c, topologies[k], budget, pools[k], std::max(1, options.threads / outer));
-  });
+  for (size_t k = 0; k < topologies.size(); ++k) {
+    found[k] = OptimiseTopology(c, topologies[k], budget, pools[k], std::max(1, options.threads));
+  }
   SearchOutcome out;
   for (size_t i = 0; i < topologies.size(); ++i) {
     out.candidates.push_back(found[i]);
@@ -272,19 +272,17 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
   // Each front end designed on its own SIG (its window, VCO and loop), scored on the same
   // profiles and disc; the cheapest feasible one is validated. Ties go to fewer parts (1×).
   auto t0 = start;
-  // The front ends search side by side (the 2x/4x ones have a single PC2 topology each, so one
-  // thread per front end balances the cores); results by index: the same for any thread count.
-  const int n = static_cast<int>(fronts.size());
-  const int outer = std::max(1, std::min(options.threads, n));
+  // The front ends search one after the other, each on all the threads (OptimiseTopologies): the
+  // 1x front end has three topologies and the 2x/4x ones one, so a thread per front end left a
+  // core idle for most of the search.
   DesignOptions search = options;
   search.validate = false;
-  search.threads = std::max(1, options.threads / outer);
   std::vector<DesignResult> found(fronts.size());
-  ParallelFor(n, outer, [&](int i) {
+  for (size_t i = 0; i < fronts.size(); ++i) {
     Spec s = spec;
-    s.pll.front_end = fronts[static_cast<size_t>(i)];
-    found[static_cast<size_t>(i)] = RunDesignFor(s, source, chips, search);
-  });
+    s.pll.front_end = fronts[i];
+    found[i] = RunDesignFor(s, source, chips, search);
+  }
   size_t best = 0;
   bool any = false;
   for (size_t i = 0; i < found.size(); ++i) {

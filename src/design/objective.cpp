@@ -4,6 +4,7 @@
 
 #include "design/calibration.hpp"
 #include "design/constraints.hpp"
+#include "design/parallel_for.hpp"
 
 namespace tachopll {
 namespace {
@@ -62,13 +63,46 @@ std::vector<ProfileScore> NominalScores(const DesignContext& c, const std::vecto
   return {scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(std::min(n, scored.size()))};
 }
 
+// A measure of a run's work: the edges and samples of its profile.
+double WorkOf(const DesignContext& c, const CostRun& r) {
+  const PreparedProfile& p = c.evaluator.experiment().at(r.profile);
+  return static_cast<double>(p.edges.size() + p.t.size()) + 1.0;
+}
+
+// What the scheduler expects a run to take, to hand the longest out first: the edges the run
+// simulates (from its own start, WarmupPolicy::CircuitSeconds) and its samples; a phase kick is
+// two runs, sampled densely after the kick.
+double ExpectedRunTime(const DesignContext& c, const CostRun& r) {
+  const Experiment& ex = c.evaluator.experiment();
+  const PreparedProfile& p = ex.at(r.profile);
+  const double start = ex.RunStartS(r.circuit, r.profile);
+  const auto first = std::lower_bound(p.edges.begin(), p.edges.end(), start,
+                                      [](const EncoderEdge& e, double t) { return e.t < t; });
+  const double one = static_cast<double>(p.edges.end() - first) + static_cast<double>(p.t.size());
+  return p.kick_s >= 0 ? 2.0 * one + static_cast<double>(p.dense) * static_cast<double>(p.t.size()) : one;
+}
+
 }  // namespace
 
 double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out,
-                  RunFidelity fidelity, CostRuns* runs) {
+                  RunFidelity fidelity, CostRuns* runs, int threads) {
   const std::vector<CostRun> todo = CostRunsOf(c, d);
-  std::vector<ProfileScore> scored;
-  for (const CostRun& r : todo) scored.push_back(c.evaluator.ScoreProfile(r.circuit, r.profile, fidelity));
+  std::vector<ProfileScore> scored(todo.size());
+  // One candidate's runs side by side: the optimiser asks for one candidate at a time, and the
+  // runs differ in size by up to 20× (the paper's 20 s profiles against the holds), so they are
+  // handed out largest first to whichever thread is free.
+  std::vector<int> order(todo.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  if (threads > 1) {
+    std::vector<double> expected(todo.size());
+    for (size_t i = 0; i < todo.size(); ++i) expected[i] = ExpectedRunTime(c, todo[i]);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return expected[static_cast<size_t>(a)] > expected[static_cast<size_t>(b)]; });
+  }
+  ParallelForInOrder(order, threads, [&](int i) {
+    const CostRun& r = todo[static_cast<size_t>(i)];
+    scored[static_cast<size_t>(i)] = c.evaluator.ScoreProfile(r.circuit, r.profile, fidelity);
+  });
   if (runs) {
     for (const ProfileScore& s : scored) ++(s.averaged ? runs->averaged : runs->exact);
   }
@@ -113,10 +147,7 @@ std::optional<double> BoundedDesignCost(const DesignContext& c, const CircuitDes
 
 std::vector<double> RunWork(const DesignContext& c, const CircuitDesign& d) {
   std::vector<double> out;
-  for (const CostRun& r : CostRunsOf(c, d)) {
-    const PreparedProfile& p = c.evaluator.experiment().at(r.profile);
-    out.push_back(static_cast<double>(p.edges.size() + p.t.size()) + 1.0);
-  }
+  for (const CostRun& r : CostRunsOf(c, d)) out.push_back(WorkOf(c, r));
   return out;
 }
 

@@ -14,13 +14,15 @@ namespace tachopll {
 /// uncertainty, then max_speed × the relative excess of every constraint violation
 /// (constraints.hpp). `scores_out` (optional) receives the nominal scores. At
 /// RunFidelity::kAveraged each run uses the averaged model where it holds and pays
-/// (Experiment::AveragedPays); `runs` (optional) counts the runs of each model.
+/// (Experiment::AveragedPays); `runs` (optional) counts the runs of each model. The runs go on
+/// `threads` threads, largest (RunWork) first; the cost is summed in the canonical order
+/// afterwards, so it has the same bits on any thread count.
 struct CostRuns {
   int averaged{0};
   int exact{0};
 };
 double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out,
-                  RunFidelity fidelity = RunFidelity::kExact, CostRuns* runs = nullptr);
+                  RunFidelity fidelity = RunFidelity::kExact, CostRuns* runs = nullptr, int threads = 1);
 
 /// DesignCost on the exact simulator, stopped as soon as the cost is certain to exceed
 /// `prune_above`: every term is ≥ 0, so constraints' cost + (Σ terms of the runs scored so

@@ -153,10 +153,11 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   fid.averaged = budget.fidelity == RunFidelity::kAveraged;
   CostRuns search_runs;
   const Objective objective = [&](const std::vector<double>& x) {
-    return DesignCost(c, FromParameters(c, t, x), nullptr, budget.fidelity, &search_runs);
+    return DesignCost(c, FromParameters(c, t, x), nullptr, budget.fidelity, &search_runs, threads);
   };
-  // DIRECT-L (global) and BOBYQA (local) draw no random numbers, so topologies can be optimised
-  // in parallel and the answer stays the same for the same spec.
+  // DIRECT-L (global) and BOBYQA (local) draw no random numbers and ask for one candidate at a
+  // time; its runs go on the threads (DesignCost), so the answer stays the same for the same spec
+  // on any thread count.
   MinimizerOptions mo;
   mo.global_algorithm = "GN_DIRECT_L";
   mo.seed_each_stage = false;

@@ -424,6 +424,35 @@ TEST_CASE("BoundedDesignCost: DesignCost's value to the bit when it does not pru
   CHECK(few.exact == 1);
 }
 
+TEST_CASE("DesignCost has the same bits and scores on 1 to 3 threads (its runs side by side)") {
+  // The optimiser's candidates run their profiles on all threads, largest first to whichever
+  // thread is free; the cost is summed in the canonical order afterwards, so the thread count
+  // cannot move a bit of it (the search's path, and so the parts, depend on every bit).
+  const PioneerContext p;
+  const CircuitDesign& d = Pioneer().chosen.snapped;
+  std::vector<ProfileScore> one_scores;
+  CostRuns one_runs;
+  const double one = DesignCost(p.c, d, &one_scores, RunFidelity::kExact, &one_runs, 1);
+  REQUIRE(std::isfinite(one));
+  for (int threads : {2, 3}) {
+    INFO(threads << " threads");
+    std::vector<ProfileScore> scores;
+    CostRuns runs;
+    CHECK(DesignCost(p.c, d, &scores, RunFidelity::kExact, &runs, threads) == one);
+    CHECK(runs.exact == one_runs.exact);
+    REQUIRE(scores.size() == one_scores.size());
+    for (size_t i = 0; i < scores.size(); ++i) {
+      CHECK(scores[i].profile == one_scores[i].profile);
+      CHECK(scores[i].metrics.rmse_m_s == one_scores[i].metrics.rmse_m_s);
+      CHECK(scores[i].metrics.lag_s == one_scores[i].metrics.lag_s);
+    }
+  }
+  // A different design is a different cost on any thread count (the runs are the design's own).
+  CircuitDesign other = d;
+  other.filter.r3 = Ohm(1.5 * d.filter.r3.value());
+  CHECK(DesignCost(p.c, other, nullptr, RunFidelity::kExact, nullptr, 2) != one);
+}
+
 TEST_CASE("the E-series screen prunes only sets that cannot be chosen: the winner and the best four are full scoring's") {
   // OptimiseTopology scores its neighbourhood nearest the optimum first and stops on a set once
   // it cannot be the winner or one of the three alternatives (and scores twins once). Scoring

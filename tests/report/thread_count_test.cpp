@@ -1,7 +1,7 @@
-// Issue 12: "deterministic for a given seed whatever the thread count". The front ends, the
-// topologies, the E-series screen and the Monte Carlo's builds run on threads; ParallelFor gives
-// each thread a fixed set of indices and every result is stored by its index, so the outputs must
-// be the same bytes on any thread count. What this catches: a stage whose result depends on how
+// Issue 12: "deterministic for a given seed whatever the thread count". A candidate's runs, the
+// E-series screen's sets and the Monte Carlo's builds run on threads (ParallelFor gives each
+// thread a fixed set of indices, ParallelForInOrder the next one free); every result is stored by
+// its index, so the outputs must be the same bytes on any thread count. What this catches: a stage whose result depends on how
 // the work was split (a shared accumulator, a "best so far" read across threads, a data race).
 #include <catch2/catch.hpp>
 
@@ -47,15 +47,15 @@ TEST_CASE("design's outputs are the same bytes on 1 to 4 threads") {
   const std::string path = test::SourcePath("designs/hobby-2wd-20slot.json");
   const Spec spec = LoadSpecFile(path);
   const nlohmann::json spec_json = nlohmann::json::parse(test::ReadFile(path));
-  // One front end (PC1 and PC2 topologies side by side, the E-series screen on what is left):
-  // 1, 2 and 3 threads split the search three ways.
+  // One front end (PC1 and PC2 topologies, each candidate's runs side by side): 1, 2 and 3
+  // threads split the search three ways.
   Spec one = spec;
   one.pll.front_end = FrontEnd::k1x;
   const std::vector<std::vector<std::pair<std::string, std::string>>> split{
       Outputs(one, spec_json, 1), Outputs(one, spec_json, 2), Outputs(one, spec_json, 3)};
   CHECK(split[0].size() >= 5);  // design.json, report.md, report.html, bom.csv, netlist.cir, plots
   CHECK(FirstDifference(split) == "");
-  // Both front ends (1x and 2x side by side): 1 thread, and 4 (two per front end).
+  // Both front ends (1x then 2x, each on all the threads): 1 thread, and 4.
   std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
   for (int threads : {1, 4}) {
     outputs.push_back(Outputs(spec, spec_json, threads));
