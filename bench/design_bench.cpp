@@ -87,10 +87,11 @@ int main(int argc, char** argv) {
     const Spec& spec = loaded.spec;
     const Timed t = std::string(name) == "pioneer-2dx" ? pioneer : Design(spec, name, 1, {}, &loaded.json);
     const MonteCarloFidelity& f = t.result.tolerance.fidelity;
-    fmt::print("{:<20} {:>6.0f} Hz {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} ({} exact builds, bound "
+    fmt::print("{:<20} {:>6.0f} Hz {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} ({} exact builds{}, bound "
                "{:.3f}), yield {:.1f} %\n",
                name, ComputeFrequencyWindow(spec).f_emax.value(), t.seconds, t.files_s, t.Command(),
-               t.Command() / base, estimate_of(spec), Stages(t.result.times), f.model, f.exact_builds, f.bound,
+               t.Command() / base, estimate_of(spec), Stages(t.result.times), f.model, f.exact_builds,
+               f.kick_exact_builds > 0 ? fmt::format(", {} kicks exact", f.kick_exact_builds) : "", f.bound,
                100 * t.result.tolerance.yield);
   }
   fmt::print("Pioneer target <= 1.5 s: command {:.2f} s (design {:.2f} s), {}\n\n", base, pioneer.seconds,
@@ -132,9 +133,10 @@ int main(int argc, char** argv) {
     const double ratio = t.Command() / base;
     if (t.result.feasible && !refused) worst_ratio = std::max(worst_ratio, ratio);
     const MonteCarloFidelity& f = t.result.tolerance.fidelity;
-    fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} builds exact{}\n", f_emax,
+    fmt::print("{:>6.0f} Hz {:>6} {:>8} {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} builds exact{}{}\n", f_emax,
                spec.encoder.holes, t.result.feasible ? (t.result.meets_spec ? "meets" : "fails") : "no", t.seconds,
                t.files_s, t.Command(), ratio, estimate, Stages(t.result.times), f.exact_builds,
+               f.kick_exact_builds > 0 ? fmt::format(", {} on the kick alone", f.kick_exact_builds) : "",
                (f.reason.empty() ? "" : " (" + f.reason + ")") +
                    (refused ? "; refused by the work budget, run past it here" : ""));
   }

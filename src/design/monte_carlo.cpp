@@ -22,8 +22,10 @@ struct Build {
   std::string why;  // the first failure ("" when it passes)
   double rmse{0.0}, lag{0.0}, margin{0.0}, temperature{0.0};
   double requirement_margin{0.0};  // RequirementMargin of its scores
+  double smooth_margin{0.0};       // SmoothRequirementMargin: without the kick's ringing terms
   bool locked{true}, constraints_ok{true};
-  bool exact{false};  // simulated itself (not predicted by the linearised model)
+  bool exact{false};       // simulated itself (not predicted by the linearised model)
+  bool kick_exact{false};  // its phase-kick profile simulated itself, the rest predicted
 };
 
 // The tempco range of a part (relative per °C): ±ppm for resistors, the dielectric's for
@@ -154,6 +156,7 @@ Build FromScores(const Spec& spec, const std::vector<ProfileScore>& scores) {
   out.pass = out.why.empty();
   out.margin = 1e9;
   out.requirement_margin = RequirementMargin(spec, scores);
+  out.smooth_margin = SmoothRequirementMargin(spec, scores);
   for (const ProfileScore& sc : scores) {
     out.rmse = std::max(out.rmse, sc.metrics.rmse_m_s);
     if (!sc.steady) out.lag = std::max(out.lag, sc.metrics.lag_s);
@@ -272,21 +275,90 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
     std::vector<Build> checks(checked.size());
     ParallelFor(static_cast<int>(checked.size()), threads,
                 [&](int k) { checks[static_cast<size_t>(k)] = exact(checked[static_cast<size_t>(k)]); });
+    double smooth_difference = 0.0;
     for (size_t k = 0; k < checked.size(); ++k) {
       const Build& p = predicted[static_cast<size_t>(checked[k])];
       const Build& e = checks[k];
       fidelity.max_margin_difference =
           std::max(fidelity.max_margin_difference, std::abs(e.requirement_margin - p.requirement_margin));
+      smooth_difference = std::max(smooth_difference, std::abs(e.smooth_margin - p.smooth_margin));
       if (e.rmse > 0) fidelity.max_rel_difference = std::max(fidelity.max_rel_difference, std::abs(e.rmse - p.rmse) / e.rmse);
       results[static_cast<size_t>(checked[k])] = e;
     }
     fidelity.bound = std::max(kMinBound, kBoundSafety * fidelity.max_margin_difference);
-    if (fidelity.bound > kMaxBound) {
+    const double smooth_bound = std::max(kMinBound, kBoundSafety * smooth_difference);
+    const std::optional<size_t> kick = evaluator.experiment().Find(ProfileId::kPhaseKickMinSpeed);
+    // The margin the re-runs are chosen on: the prediction's, or, where the kick ran exactly, the
+    // build's with it.
+    std::vector<double> margin_of(static_cast<size_t>(builds));
+    for (int i = 0; i < builds; ++i) margin_of[static_cast<size_t>(i)] = predicted[static_cast<size_t>(i)].requirement_margin;
+    // The kick path pays where the kick is what widens the bound and the builds it would re-run
+    // in full cost more than a kick run on every build that could pass (work: edges + samples).
+    bool kick_path = false;
+    if (kick && smooth_bound <= kMaxBound && smooth_bound < fidelity.bound) {
+      const Experiment& ex = evaluator.experiment();
+      const auto work_of = [&](size_t p) {
+        const PreparedProfile& q = ex.at(p);
+        const double one = static_cast<double>(q.edges.size() + q.t.size());
+        return q.kick_s >= 0 ? 2.0 * one + static_cast<double>(q.dense) * static_cast<double>(q.t.size()) : one;
+      };
+      double build_work = 0.0;
+      for (size_t p = 0; p < ex.size(); ++p) build_work += work_of(p);
+      const double kick_work = work_of(*kick);
+      double whole = 0.0, with_kick = 0.0;
+      for (int i = 0; i < builds; ++i) {
+        const Build& p = predicted[static_cast<size_t>(i)];
+        if (results[static_cast<size_t>(i)].exact) continue;
+        if (std::abs(p.requirement_margin) <= fidelity.bound) whole += build_work;
+        if (p.smooth_margin >= -smooth_bound) with_kick += kick_work;
+        if (std::abs(p.smooth_margin) <= smooth_bound) with_kick += build_work;
+      }
+      kick_path = fidelity.bound > kMaxBound || with_kick < whole;
+    }
+    bool usable = fidelity.bound <= kMaxBound;
+    if (kick_path) {
+      // The kick's ringing figures (damping, settling time) jump where a swing crosses the
+      // measure's thresholds, and move with the disc, so no linearisation predicts them; the
+      // other figures it predicts within smooth_bound. The kick profile then runs exactly, on
+      // the build's own disc, for every build that could pass (a build predicted to fail the
+      // others by more than the bound fails whatever its kick does), and the build is judged on
+      // its predicted other profiles and its exact kick: its margin's error is the other
+      // figures', and the re-runs below are chosen within smooth_bound of it.
+      std::vector<int> todo;
+      for (int i = 0; i < builds; ++i) {
+        const Build& p = predicted[static_cast<size_t>(i)];
+        if (!results[static_cast<size_t>(i)].exact && p.smooth_margin >= -smooth_bound) todo.push_back(i);
+      }
+      std::vector<Build> merged(todo.size());
+      ParallelFor(static_cast<int>(todo.size()), threads, [&](int k) {
+        const int i = todo[static_cast<size_t>(k)];
+        const std::vector<double>& x = xs[static_cast<size_t>(i)];
+        const BuildVariation v = VariationAt(axes, x);
+        std::vector<ProfileScore> scores = model->Predict(x);
+        const std::uint64_t disc = seed * 7919ull + static_cast<std::uint64_t>(i) + 1;
+        scores.at(*kick) = evaluator.experiment().RunAndScore(BuildOf(spec, design, v), *kick, disc);
+        Build b = FromScores(spec, scores);
+        ApplyConstraints(spec, w, design, v, b);
+        b.kick_exact = true;
+        merged[static_cast<size_t>(k)] = b;
+      });
+      for (size_t k = 0; k < todo.size(); ++k) {
+        const size_t i = static_cast<size_t>(todo[k]);
+        results[i] = merged[k];
+        margin_of[i] = merged[k].requirement_margin;
+      }
+      fidelity.kick_exact_builds = static_cast<int>(todo.size());
+      fidelity.kick_margin_difference = fidelity.max_margin_difference;
+      fidelity.max_margin_difference = smooth_difference;
+      fidelity.bound = smooth_bound;
+      usable = true;
+    }
+    if (!usable) {
       all_exact(fmt::format("the linearised model disagreed by {:.2f} in requirement margin (the fraction of a limit left, e.g. 1 − RMSE/max_error) on its check builds", fidelity.max_margin_difference));
     } else {
       std::vector<int> rerun;
       for (int i = 0; i < builds; ++i) {
-        if (!results[static_cast<size_t>(i)].exact && std::abs(predicted[static_cast<size_t>(i)].requirement_margin) <= fidelity.bound) {
+        if (!results[static_cast<size_t>(i)].exact && std::abs(margin_of[static_cast<size_t>(i)]) <= fidelity.bound) {
           rerun.push_back(i);
         }
       }

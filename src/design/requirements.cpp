@@ -39,20 +39,30 @@ std::string FirstFailure(const Spec& spec, const std::vector<ProfileScore>& scor
   return "";
 }
 
-double RequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores) {
+double KickMargin(const Spec& spec, const Ringing& r) {
+  if (!r.kicked) return 1.0;
+  const double harmless = 1.0 - r.peak_m_s / (0.25 * spec.requirements.max_error.value());
+  const double settles = r.settle_s >= 0 ? 1.0 - r.settle_s / SettleLimitS(spec, r) : -1.0;
+  return std::max(harmless, std::min(r.damping / kMinKickDamping - 1.0, settles));
+}
+
+double SmoothRequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores) {
   double m = 1.0;
   for (const ProfileScore& s : scores) {
     if (!s.locked) return -1.0;
     m = std::min(m, 1.0 - s.metrics.rmse_m_s / spec.requirements.max_error.value());
     if (!s.steady) m = std::min(m, 1.0 - s.metrics.lag_s / spec.requirements.max_lag.value());
-    const Ringing& r = s.ringing;
-    if (r.kicked) {
-      const double harmless = 1.0 - r.peak_m_s / (0.25 * spec.requirements.max_error.value());
-      const double settles = r.settle_s >= 0 ? 1.0 - r.settle_s / SettleLimitS(spec, r) : -1.0;
-      m = std::min(m, std::max(harmless, std::min(r.damping / kMinKickDamping - 1.0, settles)));
-    }
     m = std::min(m, 1.0 - s.adc_in_max_v / (spec.adc.vref.value() + 0.3));
   }
+  return m;
+}
+
+double RequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores) {
+  for (const ProfileScore& s : scores) {
+    if (!s.locked) return -1.0;
+  }
+  double m = SmoothRequirementMargin(spec, scores);
+  for (const ProfileScore& s : scores) m = std::min(m, KickMargin(spec, s.ringing));
   return m;
 }
 

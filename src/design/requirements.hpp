@@ -29,6 +29,13 @@ bool MeetsRequirements(const Spec& spec, const std::vector<ProfileScore>& scores
 /// 1 − ADC maximum/(vref + 0.3 V), over the profiles; −1 for a run out of lock. > 0 exactly when
 /// MeetsRequirements (up to the boundaries' equality).
 double RequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores);
+/// RequirementMargin's kick term: max(1 − peak/(¼ max_error), min(damping/0.2 − 1,
+/// 1 − settling/limit)); 1 for a run without a kick. Not smooth in the parts: the damping and the
+/// settling time jump where a swing crosses the measure's thresholds.
+double KickMargin(const Spec& spec, const Ringing& ringing);
+/// RequirementMargin without the kick terms: every RMSE, lag and ADC term (the kick profile's
+/// too); −1 for a run out of lock. RequirementMargin = min(this, every profile's KickMargin).
+double SmoothRequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores);
 
 /// The first requirement a score set misses, as "<code> on <profile>" ("" when it meets them all);
 /// the codes are verdict.hpp's (loses-lock, rmse-exceeds-requirement, ...).

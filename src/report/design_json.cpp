@@ -172,7 +172,9 @@ json ToleranceJson(const MonteCarloResult& mc) {
             {"exact_builds", mc.fidelity.exact_builds},
             {"max_margin_difference", mc.fidelity.max_margin_difference},
             {"max_rel_difference", mc.fidelity.max_rel_difference},
-            {"bound", mc.fidelity.bound}}}};
+            {"bound", mc.fidelity.bound},
+            {"kick_exact_builds", mc.fidelity.kick_exact_builds},
+            {"kick_margin_difference", mc.fidelity.kick_margin_difference}}}};
 }
 
 // The SIG front ends compared: each one's best design on the design profiles.

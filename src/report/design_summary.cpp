@@ -30,8 +30,12 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
   out += fmt::format("  tolerance: yield {:.1f} % of {} builds, worst RMSE {:.4f} m/s ({})\n", 100 * r.tolerance.yield,
                      r.tolerance.builds, r.tolerance.worst_rmse_m_s,
                      r.tolerance.fidelity.model == "linearised"
-                         ? fmt::format("linearised model, {} builds re-run exactly, margin bound {:.3f}",
-                                       r.tolerance.fidelity.exact_builds, r.tolerance.fidelity.bound)
+                         ? fmt::format("linearised model, {} builds re-run exactly{}, margin bound {:.3f}",
+                                       r.tolerance.fidelity.exact_builds,
+                                       r.tolerance.fidelity.kick_exact_builds > 0
+                                           ? fmt::format(" and {} on the phase kick", r.tolerance.fidelity.kick_exact_builds)
+                                           : "",
+                                       r.tolerance.fidelity.bound)
                          : "every build exact");
   if (r.standstill.present && r.standstill.meets) out += "  standstill (MOVING on J3): " + r.standstill.message + "\n";
   if (r.direction.present && r.direction.meets) out += "  direction (DIR on J3): " + r.direction.message + "\n";

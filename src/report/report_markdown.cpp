@@ -255,6 +255,14 @@ std::string ToleranceSection(const DesignResult& r) {
                       "predictions that clear the requirements by more than the bound.\n\n",
                       f.model_runs, f.checked_builds, f.max_margin_difference, 100 * f.max_rel_difference, f.bound,
                       f.exact_builds);
+    if (f.kick_exact_builds > 0) {
+      md += fmt::format("The phase kick's ringing figures (damping, settling time) jump where a swing crosses the "
+                        "measure's thresholds and move with the disc: with them the prediction's margin differed by "
+                        "{:.3f}, a bound that wide would re-run most builds in full. The kick profile therefore ran exactly, each on "
+                        "its own disc, on the {} builds that could pass, and those builds are judged on their exact "
+                        "kick and their predicted other profiles; the figures above are the other profiles'.\n\n",
+                        f.kick_margin_difference, f.kick_exact_builds);
+    }
   } else {
     md += fmt::format("Fidelity: every build ran on the exact event-driven simulator ({}).\n\n", f.reason);
   }

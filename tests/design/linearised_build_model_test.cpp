@@ -114,4 +114,68 @@ TEST_CASE("Monte Carlo: builds near a requirement that cuts through them are re-
   CHECK(fast.fidelity.exact_builds > 32);  // the builds near the limit ran exactly
 }
 
+TEST_CASE("requirement margin: the kick's term and the smooth terms, a hand calculation") {
+  // max_error 0.02 m/s, max_lag 0.1 s: the kick is harmless below a peak of 0.005 m/s and must
+  // settle within max(10 input periods, 2 max_lag) = max(10/50 Hz, 0.2 s) = 0.2 s.
+  Spec spec = Hobby().spec;
+  spec.requirements.max_error = MetresPerSecond(0.02);
+  spec.requirements.max_lag = Second(0.1);
+  ProfileScore hold;
+  hold.profile = "hold";
+  hold.steady = true;
+  hold.metrics.rmse_m_s = 0.004;  // 1 − 0.004/0.02 = 0.8
+  ProfileScore kick = hold;
+  kick.profile = "kick";
+  kick.metrics.rmse_m_s = 0.002;  // 0.9
+  kick.ringing.kicked = true;
+  kick.ringing.input_hz = 50.0;
+  kick.ringing.peak_m_s = 0.0075;  // harmless: 1 − 0.0075/0.005 = −0.5
+  kick.ringing.damping = 0.25;     // 0.25/0.2 − 1 = 0.25
+  kick.ringing.settle_s = 0.15;    // 1 − 0.15/0.2 = 0.25
+  CHECK(KickMargin(spec, kick.ringing) == Approx(0.25));
+  kick.ringing.settle_s = 0.18;  // 1 − 0.18/0.2 = 0.1: settling binds
+  CHECK(KickMargin(spec, kick.ringing) == Approx(0.1));
+  kick.ringing.peak_m_s = 0.002;  // harmless, 1 − 0.002/0.005 = 0.6, whatever the ringing
+  kick.ringing.damping = 0.05;
+  CHECK(KickMargin(spec, kick.ringing) == Approx(0.6));
+  CHECK(KickMargin(spec, hold.ringing) == 1.0);  // no kick measured
+  const std::vector<ProfileScore> scores{hold, kick};
+  CHECK(SmoothRequirementMargin(spec, scores) == Approx(0.8));
+  CHECK(RequirementMargin(spec, scores) == Approx(0.6));
+  kick.ringing.peak_m_s = 0.0075;
+  // Not harmless (−0.5), damping 0.05/0.2 − 1 = −0.75 under settling's 0.1: the kick's term is −0.5.
+  CHECK(RequirementMargin(spec, {hold, kick}) == Approx(-0.5));
+  kick.locked = false;
+  CHECK(RequirementMargin(spec, {hold, kick}) == -1.0);
+  CHECK(SmoothRequirementMargin(spec, {hold, kick}) == -1.0);
+}
+
+TEST_CASE("Monte Carlo: a kick the model cannot predict runs exactly on every build that could pass, and the count is the exact one") {
+  // The two-channel kit: its phase kick's damping swings between about 0.3 and 1 (no second
+  // swing) from build to build and disc to disc, so the whole margin disagreed by about 0.4 and
+  // every build used to run exactly. Its other figures the model predicts within 0.01.
+  const Spec spec = LoadSpecFile(test::SourcePath("designs/quadrature-2wd.json"));
+  DesignOptions o;
+  o.validate = false;
+  const DesignResult r = RunDesign(spec, "quadrature-2wd.json", ChipLibrary::Builtin(), o);
+  REQUIRE(r.feasible);
+  const Spec& s = r.check.spec;
+  const Evaluator evaluator(Experiment(s, DesignProfiles(s, r.check.window), o.seed));
+  const CircuitDesign& d = r.chosen.snapped;
+  const MonteCarloResult exact = RunMonteCarlo(s, d, evaluator, 200, 42, 2, BuildFidelity::kExact);
+  const MonteCarloResult fast = RunMonteCarlo(s, d, evaluator, 200, 42, 2);
+  INFO("kick margin difference " << fast.fidelity.kick_margin_difference << ", other figures' "
+                                 << fast.fidelity.max_margin_difference << ", bound " << fast.fidelity.bound);
+  REQUIRE(fast.fidelity.model == "linearised");
+  CHECK(fast.fidelity.kick_exact_builds > 100);
+  CHECK(fast.fidelity.kick_margin_difference > 0.2);
+  CHECK(fast.fidelity.max_margin_difference < fast.fidelity.kick_margin_difference);
+  CHECK(fast.fidelity.exact_builds < 100);
+  CHECK(fast.passed == exact.passed);
+  CHECK(fast.worst_rmse_m_s == Approx(exact.worst_rmse_m_s).epsilon(0.05));
+  // Where the model does predict the kick (the hobby kit), it is not run on its own.
+  const Fixture& h = Hobby();
+  CHECK(RunMonteCarlo(h.spec, h.design.chosen.snapped, h.evaluator, 200, 42, 2).fidelity.kick_exact_builds == 0);
+}
+
 }  // namespace tachopll
