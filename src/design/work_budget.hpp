@@ -23,14 +23,17 @@ struct WorkEstimate {
   double Seconds(int threads) const;
 };
 
-/// The cost model, fitted to `design` on the samples (bench/design_bench): events per second and
-/// seconds per run on one core. Since stop 21's speed-ups it is 1.8 ... 2.8x over the samples'
-/// measured times; it is kept there because the Monte Carlo's exact re-runs near the limit are not
-/// in the estimate (kRerunFraction, work_budget.cpp): refitted to 2e7 events/s and 0.1 ms per run,
-/// it accepted the Pioneer with 1772 holes (4.9 kHz) at 47 s, which ran 70 s with 963 of its
-/// 1000 builds re-run exactly.
-inline constexpr double kEventsPerSecond = 1.5e7;
-inline constexpr double kSecondsPerRun = 3e-4;
+/// The cost model, fitted to `design` on the samples and the benchmark's sweep (bench/design_bench):
+/// events per second and seconds per run on one core. Stop 26's fit: 1.3 ... 1.6x the measured
+/// command on the samples and the sweep, the margin for what the estimate does not know, the
+/// Monte Carlo's exact re-runs near a limit (kRerunFraction, work_budget.cpp: a design at the edge
+/// of its spec re-runs more; the sweep's 4-hole point, 0.44x before this fit). The fit before it
+/// (1.5e7 events/s, 0.3 ms per run) was 2.4 ... 3.1x, kept that high while the Monte Carlo re-ran
+/// every build whose kick it could not predict (the Pioneer with 1772 holes: 70 s, 963 builds
+/// exact); since the kick runs exactly on its own (monte_carlo.cpp), that spec designs in 22 s,
+/// and the old fit refused it at 64 s.
+inline constexpr double kEventsPerSecond = 2.8e7;
+inline constexpr double kSecondsPerRun = 1.6e-4;
 /// The bound on any one command's simulation on 2 cores (s).
 inline constexpr double kWorkBudgetS = 60.0;
 
