@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
              "   command = design + files, what `tachopll design` takes less its start and writes; ratio on it\n");
   fmt::print("{:<20} {:>9} {:>7} {:>6} {:>8} {:>7} {:>9}  {}\n", "sample", "f_emax", "design", "files", "command",
              "ratio", "estimate", "stages (s) / Monte Carlo fidelity");
-  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line"}) {
+  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line", "quadrature-2wd"}) {
     const LoadedSpec loaded = LoadSpec(dir + "/designs/" + name + ".json");
     const Spec& spec = loaded.spec;
     const Timed t = std::string(name) == "pioneer-2dx" ? pioneer : Design(spec, name, 1, {}, &loaded.json);

@@ -23,6 +23,7 @@ struct Build {
   double rmse{0.0}, lag{0.0}, margin{0.0}, temperature{0.0};
   double requirement_margin{0.0};  // RequirementMargin of its scores
   double smooth_margin{0.0};       // SmoothRequirementMargin: without the kick's ringing terms
+  double kick_margin{1.0};         // the least KickMargin of its profiles
   bool locked{true}, constraints_ok{true};
   bool exact{false};       // simulated itself (not predicted by the linearised model)
   bool kick_exact{false};  // its phase-kick profile simulated itself, the rest predicted
@@ -157,6 +158,7 @@ Build FromScores(const Spec& spec, const std::vector<ProfileScore>& scores) {
   out.margin = 1e9;
   out.requirement_margin = RequirementMargin(spec, scores);
   out.smooth_margin = SmoothRequirementMargin(spec, scores);
+  for (const ProfileScore& sc : scores) out.kick_margin = std::min(out.kick_margin, KickMargin(spec, sc.ringing));
   for (const ProfileScore& sc : scores) {
     out.rmse = std::max(out.rmse, sc.metrics.rmse_m_s);
     if (!sc.steady) out.lag = std::max(out.lag, sc.metrics.lag_s);
@@ -202,6 +204,9 @@ MonteCarloResult Summarise(const std::vector<Build>& results) {
   return mc;
 }
 
+// Build i's disc: its encoder's hole errors and jitter, a fresh draw per build.
+std::uint64_t DiscOf(std::uint64_t seed, int i) { return seed * 7919ull + static_cast<std::uint64_t>(i) + 1; }
+
 // The builds the model is checked on: the kWorstChecked lowest predicted margins (ties by index)
 // and kRandomChecked others drawn with the seed.
 std::vector<int> CheckedBuilds(const std::vector<Build>& predicted, std::uint64_t seed) {
@@ -236,8 +241,7 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
   // Build i exactly: the event-driven simulator on its own disc (its hole errors a fresh draw).
   const auto exact = [&](int i) {
     const BuildVariation v = VariationAt(axes, xs[static_cast<size_t>(i)]);
-    const std::uint64_t disc = seed * 7919ull + static_cast<std::uint64_t>(i) + 1;
-    Build out = FromScores(spec, evaluator.Score(BuildOf(spec, design, v), disc));
+    Build out = FromScores(spec, evaluator.Score(BuildOf(spec, design, v), DiscOf(seed, i)));
     ApplyConstraints(spec, w, design, v, out);
     out.exact = true;
     return out;
@@ -276,91 +280,100 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
     ParallelFor(static_cast<int>(checked.size()), threads,
                 [&](int k) { checks[static_cast<size_t>(k)] = exact(checked[static_cast<size_t>(k)]); });
     double smooth_difference = 0.0;
-    for (size_t k = 0; k < checked.size(); ++k) {
-      const Build& p = predicted[static_cast<size_t>(checked[k])];
-      const Build& e = checks[k];
+    const auto compare = [&](int i, const Build& e) {
+      const Build& p = predicted[static_cast<size_t>(i)];
       fidelity.max_margin_difference =
           std::max(fidelity.max_margin_difference, std::abs(e.requirement_margin - p.requirement_margin));
       smooth_difference = std::max(smooth_difference, std::abs(e.smooth_margin - p.smooth_margin));
       if (e.rmse > 0) fidelity.max_rel_difference = std::max(fidelity.max_rel_difference, std::abs(e.rmse - p.rmse) / e.rmse);
-      results[static_cast<size_t>(checked[k])] = e;
-    }
+      results[static_cast<size_t>(i)] = e;
+    };
+    for (size_t k = 0; k < checked.size(); ++k) compare(checked[k], checks[k]);
     fidelity.bound = std::max(kMinBound, kBoundSafety * fidelity.max_margin_difference);
-    const double smooth_bound = std::max(kMinBound, kBoundSafety * smooth_difference);
-    const std::optional<size_t> kick = evaluator.experiment().Find(ProfileId::kPhaseKickMinSpeed);
-    // The margin the re-runs are chosen on: the prediction's, or, where the kick ran exactly, the
-    // build's with it.
-    std::vector<double> margin_of(static_cast<size_t>(builds));
-    for (int i = 0; i < builds; ++i) margin_of[static_cast<size_t>(i)] = predicted[static_cast<size_t>(i)].requirement_margin;
-    // The kick path pays where the kick is what widens the bound and the builds it would re-run
-    // in full cost more than a kick run on every build that could pass (work: edges + samples).
+    double smooth_bound = std::max(kMinBound, kBoundSafety * smooth_difference);
+    const Experiment& ex = evaluator.experiment();
+    const std::optional<size_t> kick = ex.Find(ProfileId::kPhaseKickMinSpeed);
+    // The kick path: the kick's ringing figures (damping, settling time) jump where a swing
+    // crosses the measure's thresholds, and move with the disc, so no linearisation predicts
+    // them. Where they are what widens the bound, the kick profile can run exactly on its own, on
+    // the build's own disc, for every build that could pass, and the build is judged on its exact
+    // kick and its predicted other profiles: its margin's error is then the other figures', and
+    // only a build whose kick passes and whose other figures lie within their bound of a limit is
+    // re-run in full. It is taken where that is less work (edges and samples) than re-running the
+    // builds within the whole margin's bound (every build, past kMaxBound).
     bool kick_path = false;
     if (kick && smooth_bound <= kMaxBound && smooth_bound < fidelity.bound) {
-      const Experiment& ex = evaluator.experiment();
-      const auto work_of = [&](size_t p) {
-        const PreparedProfile& q = ex.at(p);
-        const double one = static_cast<double>(q.edges.size() + q.t.size());
-        return q.kick_s >= 0 ? 2.0 * one + static_cast<double>(q.dense) * static_cast<double>(q.t.size()) : one;
-      };
       double build_work = 0.0;
-      for (size_t p = 0; p < ex.size(); ++p) build_work += work_of(p);
-      const double kick_work = work_of(*kick);
-      double whole = 0.0, with_kick = 0.0;
+      for (size_t p = 0; p < ex.size(); ++p) build_work += ExpectedRunWork(ex.at(p), ex.at(p).t_begin);
+      const double kick_work = ExpectedRunWork(ex.at(*kick), ex.at(*kick).t_begin);
+      double whole = fidelity.bound <= kMaxBound ? 0.0 : builds * build_work;
+      double with_kick = kWorstChecked * build_work;  // the extra check builds below
       for (int i = 0; i < builds; ++i) {
         const Build& p = predicted[static_cast<size_t>(i)];
         if (results[static_cast<size_t>(i)].exact) continue;
-        if (std::abs(p.requirement_margin) <= fidelity.bound) whole += build_work;
+        if (fidelity.bound <= kMaxBound && std::abs(p.requirement_margin) <= fidelity.bound) whole += build_work;
         if (p.smooth_margin >= -smooth_bound) with_kick += kick_work;
         if (std::abs(p.smooth_margin) <= smooth_bound) with_kick += build_work;
       }
-      kick_path = fidelity.bound > kMaxBound || with_kick < whole;
+      kick_path = with_kick < whole;
     }
     bool usable = fidelity.bound <= kMaxBound;
     if (kick_path) {
-      // The kick's ringing figures (damping, settling time) jump where a swing crosses the
-      // measure's thresholds, and move with the disc, so no linearisation predicts them; the
-      // other figures it predicts within smooth_bound. The kick profile then runs exactly, on
-      // the build's own disc, for every build that could pass (a build predicted to fail the
-      // others by more than the bound fails whatever its kick does), and the build is judged on
-      // its predicted other profiles and its exact kick: its margin's error is the other
-      // figures', and the re-runs below are chosen within smooth_bound of it.
-      std::vector<int> todo;
+      // The check builds were the worst by the whole margin, which the kick's figures set here:
+      // the other figures are checked on their own worst too.
+      std::vector<int> by_smooth;
       for (int i = 0; i < builds; ++i) {
-        const Build& p = predicted[static_cast<size_t>(i)];
-        if (!results[static_cast<size_t>(i)].exact && p.smooth_margin >= -smooth_bound) todo.push_back(i);
+        if (!results[static_cast<size_t>(i)].exact) by_smooth.push_back(i);
       }
-      std::vector<Build> merged(todo.size());
-      ParallelFor(static_cast<int>(todo.size()), threads, [&](int k) {
-        const int i = todo[static_cast<size_t>(k)];
-        const std::vector<double>& x = xs[static_cast<size_t>(i)];
-        const BuildVariation v = VariationAt(axes, x);
-        std::vector<ProfileScore> scores = model->Predict(x);
-        const std::uint64_t disc = seed * 7919ull + static_cast<std::uint64_t>(i) + 1;
-        scores.at(*kick) = evaluator.experiment().RunAndScore(BuildOf(spec, design, v), *kick, disc);
-        Build b = FromScores(spec, scores);
-        ApplyConstraints(spec, w, design, v, b);
-        b.kick_exact = true;
-        merged[static_cast<size_t>(k)] = b;
+      std::stable_sort(by_smooth.begin(), by_smooth.end(), [&](int a, int b) {
+        return predicted[static_cast<size_t>(a)].smooth_margin < predicted[static_cast<size_t>(b)].smooth_margin;
       });
-      for (size_t k = 0; k < todo.size(); ++k) {
-        const size_t i = static_cast<size_t>(todo[k]);
-        results[i] = merged[k];
-        margin_of[i] = merged[k].requirement_margin;
+      by_smooth.resize(std::min<size_t>(by_smooth.size(), kWorstChecked));
+      std::vector<Build> more(by_smooth.size());
+      ParallelFor(static_cast<int>(by_smooth.size()), threads,
+                  [&](int k) { more[static_cast<size_t>(k)] = exact(by_smooth[static_cast<size_t>(k)]); });
+      for (size_t k = 0; k < by_smooth.size(); ++k) compare(by_smooth[k], more[k]);
+      fidelity.checked_builds += static_cast<int>(by_smooth.size());
+      smooth_bound = std::max(kMinBound, kBoundSafety * smooth_difference);
+      if (smooth_bound <= kMaxBound) {
+        std::vector<int> todo;
+        for (int i = 0; i < builds; ++i) {
+          if (!results[static_cast<size_t>(i)].exact && predicted[static_cast<size_t>(i)].smooth_margin >= -smooth_bound) {
+            todo.push_back(i);
+          }
+        }
+        std::vector<Build> merged(todo.size());
+        ParallelFor(static_cast<int>(todo.size()), threads, [&](int k) {
+          const int i = todo[static_cast<size_t>(k)];
+          const std::vector<double>& x = xs[static_cast<size_t>(i)];
+          const BuildVariation v = VariationAt(axes, x);
+          std::vector<ProfileScore> scores = model->Predict(x);
+          scores.at(*kick) = ex.RunAndScore(BuildOf(spec, design, v), *kick, DiscOf(seed, i));
+          Build b = FromScores(spec, scores);
+          ApplyConstraints(spec, w, design, v, b);
+          b.kick_exact = true;
+          merged[static_cast<size_t>(k)] = b;
+        });
+        for (size_t k = 0; k < todo.size(); ++k) results[static_cast<size_t>(todo[k])] = merged[k];
+        fidelity.kick_margin_difference = fidelity.max_margin_difference;
+        fidelity.max_margin_difference = smooth_difference;
+        fidelity.bound = smooth_bound;
+        usable = true;
+      } else {
+        usable = false;
       }
-      fidelity.kick_exact_builds = static_cast<int>(todo.size());
-      fidelity.kick_margin_difference = fidelity.max_margin_difference;
-      fidelity.max_margin_difference = smooth_difference;
-      fidelity.bound = smooth_bound;
-      usable = true;
     }
     if (!usable) {
-      all_exact(fmt::format("the linearised model disagreed by {:.2f} in requirement margin (the fraction of a limit left, e.g. 1 − RMSE/max_error) on its check builds", fidelity.max_margin_difference));
+      all_exact(fmt::format("the linearised model disagreed by {:.2f} in requirement margin (the fraction of a limit left, e.g. 1 − RMSE/max_error) on its check builds{}", fidelity.max_margin_difference,
+                            kick_path ? fmt::format(", by {:.2f} without the phase kick's ringing", smooth_difference) : ""));
     } else {
       std::vector<int> rerun;
       for (int i = 0; i < builds; ++i) {
-        if (!results[static_cast<size_t>(i)].exact && std::abs(margin_of[static_cast<size_t>(i)]) <= fidelity.bound) {
-          rerun.push_back(i);
-        }
+        const Build& r = results[static_cast<size_t>(i)];
+        if (r.exact) continue;
+        const bool near = r.kick_exact ? r.kick_margin >= 0 && std::abs(r.smooth_margin) <= fidelity.bound
+                                       : std::abs(predicted[static_cast<size_t>(i)].requirement_margin) <= fidelity.bound;
+        if (near) rerun.push_back(i);
       }
       std::vector<Build> again(rerun.size());
       ParallelFor(static_cast<int>(rerun.size()), threads,
@@ -370,7 +383,10 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
     }
   }
   MonteCarloResult mc = Summarise(results);
-  for (const Build& b : results) fidelity.exact_builds += b.exact;
+  for (const Build& b : results) {
+    fidelity.exact_builds += b.exact;
+    fidelity.kick_exact_builds += b.kick_exact && !b.exact;
+  }
   mc.fidelity = fidelity;
   if (evaluator.experiment().ImperfectDisc()) mc.includes.push_back("disc");
   return mc;

@@ -69,17 +69,11 @@ double WorkOf(const DesignContext& c, const CostRun& r) {
   return static_cast<double>(p.edges.size() + p.t.size()) + 1.0;
 }
 
-// What the scheduler expects a run to take, to hand the longest out first: the edges the run
-// simulates (from its own start, WarmupPolicy::CircuitSeconds) and its samples; a phase kick is
-// two runs, sampled densely after the kick.
+// What the scheduler expects a run to take, to hand the longest out first: from the run's own
+// start (WarmupPolicy::CircuitSeconds).
 double ExpectedRunTime(const DesignContext& c, const CostRun& r) {
   const Experiment& ex = c.evaluator.experiment();
-  const PreparedProfile& p = ex.at(r.profile);
-  const double start = ex.RunStartS(r.circuit, r.profile);
-  const auto first = std::lower_bound(p.edges.begin(), p.edges.end(), start,
-                                      [](const EncoderEdge& e, double t) { return e.t < t; });
-  const double one = static_cast<double>(p.edges.end() - first) + static_cast<double>(p.t.size());
-  return p.kick_s >= 0 ? 2.0 * one + static_cast<double>(p.dense) * static_cast<double>(p.t.size()) : one;
+  return ExpectedRunWork(ex.at(r.profile), ex.RunStartS(r.circuit, r.profile));
 }
 
 }  // namespace

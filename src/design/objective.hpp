@@ -15,7 +15,8 @@ namespace tachopll {
 /// (constraints.hpp). `scores_out` (optional) receives the nominal scores. At
 /// RunFidelity::kAveraged each run uses the averaged model where it holds and pays
 /// (Experiment::AveragedPays); `runs` (optional) counts the runs of each model. The runs go on
-/// `threads` threads, largest (RunWork) first; the cost is summed in the canonical order
+/// `threads` threads, the largest expected first (its edges from the run's own start and its
+/// samples, a kick's two runs and dense samples); the cost is summed in the canonical order
 /// afterwards, so it has the same bits on any thread count.
 struct CostRuns {
   int averaged{0};

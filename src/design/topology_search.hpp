@@ -43,9 +43,9 @@ struct NeighbourhoodScores {
 NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vector<CircuitDesign>& sets,
                                         const CircuitDesign& ideal, int threads);
 
-/// Optimises one topology: NLopt over SearchSpace (DIRECT-L then BOBYQA; deterministic, so
-/// topologies can run in parallel), then the joint E-series neighbourhood of the optimum,
-/// scored on `threads` threads; the best snapped set wins. Every scored set is appended to
+/// Optimises one topology: NLopt over SearchSpace (DIRECT-L then BOBYQA; deterministic), each
+/// candidate's runs side by side on `threads` threads (DesignCost), then the joint E-series
+/// neighbourhood of the optimum, its sets on `threads` threads; the best snapped set wins. Every scored set is appended to
 /// `pool` with its cost (the alternatives come from it).
 Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudget& budget,
                            std::vector<Alternative>& pool, int threads);

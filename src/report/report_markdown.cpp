@@ -258,9 +258,12 @@ std::string ToleranceSection(const DesignResult& r) {
     if (f.kick_exact_builds > 0) {
       md += fmt::format("The phase kick's ringing figures (damping, settling time) jump where a swing crosses the "
                         "measure's thresholds and move with the disc: with them the prediction's margin differed by "
-                        "{:.3f}, a bound that wide would re-run most builds in full. The kick profile therefore ran exactly, each on "
-                        "its own disc, on the {} builds that could pass, and those builds are judged on their exact "
-                        "kick and their predicted other profiles; the figures above are the other profiles'.\n\n",
+                        "{:.3f}, and re-running every build within 1.5× that of a limit would have cost more than running "
+                        "the kick on its own. The kick profile therefore ran exactly, each on its own disc, on {} "
+                        "builds that could pass and were not re-run in full; they are judged on their exact kick and "
+                        "their predicted other profiles. The margin difference and the bound above are those without "
+                        "the kick's ringing terms (every profile's RMSE, lag and ADC maximum, the kick profile's "
+                        "too), and the check builds include the worst by them.\n\n",
                         f.kick_margin_difference, f.kick_exact_builds);
     }
   } else {

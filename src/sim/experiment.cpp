@@ -301,4 +301,11 @@ std::vector<double> Speeds(const PllRunResult& run) {
   return out;
 }
 
+double ExpectedRunWork(const PreparedProfile& p, double start_s) {
+  const auto first = std::lower_bound(p.edges.begin(), p.edges.end(), start_s,
+                                      [](const EncoderEdge& e, double t) { return e.t < t; });
+  const double one = static_cast<double>(p.edges.end() - first) + static_cast<double>(p.t.size());
+  return p.kick_s >= 0 ? 2.0 * one + static_cast<double>(p.dense) * static_cast<double>(p.t.size()) : one;
+}
+
 }  // namespace tachopll

@@ -174,6 +174,11 @@ class Experiment {
   std::vector<PreparedProfile> prepared_;
 };
 
+/// What a run of profile `p` from `start_s` is expected to cost, to hand the largest out first
+/// and to weigh one fidelity's work against another's: the encoder edges from `start_s` on plus
+/// the ADC samples; a phase kick is two runs, sampled `dense` times as often from near the kick.
+double ExpectedRunWork(const PreparedProfile& p, double start_s);
+
 /// The readings of a run as speeds (m/s), one per ADC sample.
 std::vector<double> Speeds(const PllRunResult& run);
 

@@ -168,6 +168,9 @@ TEST_CASE("Monte Carlo: a kick the model cannot predict runs exactly on every bu
                                  << fast.fidelity.max_margin_difference << ", bound " << fast.fidelity.bound);
   REQUIRE(fast.fidelity.model == "linearised");
   CHECK(fast.fidelity.kick_exact_builds > 100);
+  // A build is counted once: run in full, or on its kick alone, or predicted.
+  CHECK(fast.fidelity.exact_builds + fast.fidelity.kick_exact_builds <= 200);
+  CHECK(fast.fidelity.checked_builds == 48);  // 16 worst, 16 random, 16 worst without the kick
   CHECK(fast.fidelity.kick_margin_difference > 0.2);
   CHECK(fast.fidelity.max_margin_difference < fast.fidelity.kick_margin_difference);
   CHECK(fast.fidelity.exact_builds < 100);
