@@ -24,7 +24,7 @@ struct WorkEstimate {
 };
 
 /// The cost model, fitted to `design` on the samples and the benchmark's sweep (bench/design_bench):
-/// events per second and seconds per run on one core. Stop 26's fit: 1.3 ... 1.6x the measured
+/// events per second and seconds per run on one core. Stop 26's fit: 1.3 ... 1.7x the measured
 /// command on the samples and the sweep, the margin for what the estimate does not know: the
 /// Monte Carlo's exact re-runs near a limit (kRerunFraction, work_budget.cpp) and its kick runs
 /// where it runs the kick alone (monte_carlo.cpp). A design at the edge of its spec re-runs more:
