@@ -33,7 +33,7 @@ std::string DesignSummary(const DesignResult& r, const std::string& out_dir) {
                          ? fmt::format("linearised model, {} builds re-run exactly{}, margin bound {:.3f}",
                                        r.tolerance.fidelity.exact_builds,
                                        r.tolerance.fidelity.kick_exact_builds > 0
-                                           ? fmt::format(" and {} on the phase kick", r.tolerance.fidelity.kick_exact_builds)
+                                           ? fmt::format(" and {} with their phase kick run exactly", r.tolerance.fidelity.kick_exact_builds)
                                            : "",
                                        r.tolerance.fidelity.bound)
                          : "every build exact");
