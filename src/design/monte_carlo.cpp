@@ -355,7 +355,7 @@ MonteCarloResult RunMonteCarlo(const Spec& spec, const CircuitDesign& design,
           merged[static_cast<size_t>(k)] = b;
         });
         for (size_t k = 0; k < todo.size(); ++k) results[static_cast<size_t>(todo[k])] = merged[k];
-        fidelity.kick_margin_difference = fidelity.max_margin_difference;
+        fidelity.margin_difference_with_kick = fidelity.max_margin_difference;
         fidelity.max_margin_difference = smooth_difference;
         fidelity.bound = smooth_bound;
         usable = true;

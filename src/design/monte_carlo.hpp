@@ -32,12 +32,13 @@ struct MonteCarloFidelity {
   double max_margin_difference{0.0};  ///< largest |exact − predicted| requirement margin, check builds
   double max_rel_difference{0.0};     ///< largest |exact − predicted|/exact worst RMSE, check builds
   double bound{0.0};                  ///< the stated bound: 1.5 × max_margin_difference, ≥ 0.02
-  /// Builds whose phase-kick profile ran exactly (on their own disc) and the rest was predicted:
-  /// where the kick's ringing figures disagreed beyond the model's limit and the other figures
-  /// did not (then max_margin_difference and bound are the other figures', and
-  /// kick_margin_difference the whole margin's); 0 otherwise.
+  /// Builds whose phase-kick profile ran exactly (on their own disc) and the rest was predicted,
+  /// not re-run in full: where the kick's ringing figures widened the disagreement and running
+  /// the kick alone was less work (then max_margin_difference and bound are those of the margin
+  /// without the kick's ringing terms, SmoothRequirementMargin, and margin_difference_with_kick
+  /// is the whole margin's, ringing included); 0 otherwise.
   int kick_exact_builds{0};
-  double kick_margin_difference{0.0};
+  double margin_difference_with_kick{0.0};
 };
 
 struct MonteCarloResult {

@@ -174,7 +174,7 @@ json ToleranceJson(const MonteCarloResult& mc) {
             {"max_rel_difference", mc.fidelity.max_rel_difference},
             {"bound", mc.fidelity.bound},
             {"kick_exact_builds", mc.fidelity.kick_exact_builds},
-            {"kick_margin_difference", mc.fidelity.kick_margin_difference}}}};
+            {"margin_difference_with_kick", mc.fidelity.margin_difference_with_kick}}}};
 }
 
 // The SIG front ends compared: each one's best design on the design profiles.

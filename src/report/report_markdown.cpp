@@ -245,27 +245,33 @@ std::string ToleranceSection(const DesignResult& r) {
                     mc.builds, failures.empty() ? "" : "; failures: " + failures, mc.worst_rmse_m_s, mc.p95_rmse_m_s,
                     mc.worst_lag_s, mc.unlocked_builds);
   const MonteCarloFidelity& f = mc.fidelity;
-  if (f.model == "linearised") {
+  if (f.model == "linearised" && f.kick_exact_builds > 0) {
+    md += fmt::format(
+        "Fidelity: every build was predicted from {} exact runs (the reference build and each part and chip "
+        "quantity at the end of its range, linearised about them; each build's static transfer and temperature "
+        "drift exact). The phase kick's ringing figures (damping, settling time) jump where a swing crosses the "
+        "measure's thresholds and move with the disc, so no linearisation predicts them: with them the predicted "
+        "requirement margin differed from the exact re-runs by up to {:.3f}. The kick profile therefore ran "
+        "exactly, each on its own disc, on the {} builds that could pass and were not re-run in full; they are "
+        "judged on their exact kick and their predicted other profiles. {} builds were re-run exactly to measure "
+        "the rest (the 16 with the lowest predicted margin, 16 at random, the 16 lowest without the kick's "
+        "ringing): the margin without the ringing (every RMSE, lag and ADC term, the kick profile's own RMSE "
+        "included) differed by at most {:.3f}, the worst RMSE by {:.1f} %. Every build whose kick passes and "
+        "whose other figures lie within {:.3f} (the larger of 1.5× that and 0.02) of a limit was re-run in full "
+        "too. The yield counts {} builds on their own exact runs, {} on their exact kick and predicted other "
+        "profiles, and the rest on predictions that fail by more than the bound.\n\n",
+        f.model_runs, f.margin_difference_with_kick, f.kick_exact_builds, f.checked_builds, f.max_margin_difference,
+        100 * f.max_rel_difference, f.bound, f.exact_builds, f.kick_exact_builds);
+  } else if (f.model == "linearised") {
     md += fmt::format("Fidelity: every build was predicted from {} exact runs (the reference build and each part "
                       "and chip quantity at the end of its range, linearised about them; each build's static "
                       "transfer and temperature drift exact); {} builds, the worst and a random sample, were "
                       "re-run exactly: the prediction's requirement margin differed by at most {:.3f} and its "
-                      "worst RMSE by {:.1f} %. Every build predicted within {:.3f} (1.5× that, at least 0.02) of "
-                      "failing was re-run too; the yield counts {} builds on their own exact runs and the rest on "
-                      "predictions that clear the requirements by more than the bound.\n\n",
+                      "worst RMSE by {:.1f} %. Every build predicted within {:.3f} (the larger of 1.5× that and "
+                      "0.02) of failing was re-run too; the yield counts {} builds on their own exact runs and the "
+                      "rest on predictions that clear the requirements by more than the bound.\n\n",
                       f.model_runs, f.checked_builds, f.max_margin_difference, 100 * f.max_rel_difference, f.bound,
                       f.exact_builds);
-    if (f.kick_exact_builds > 0) {
-      md += fmt::format("The phase kick's ringing figures (damping, settling time) jump where a swing crosses the "
-                        "measure's thresholds and move with the disc: with them the prediction's margin differed by "
-                        "{:.3f}, and re-running every build within 1.5× that of a limit would have cost more than running "
-                        "the kick on its own. The kick profile therefore ran exactly, each on its own disc, on {} "
-                        "builds that could pass and were not re-run in full; they are judged on their exact kick and "
-                        "their predicted other profiles. The margin difference and the bound above are those without "
-                        "the kick's ringing terms (every profile's RMSE, lag and ADC maximum, the kick profile's "
-                        "too), and the check builds include the worst by them.\n\n",
-                        f.kick_margin_difference, f.kick_exact_builds);
-    }
   } else {
     md += fmt::format("Fidelity: every build ran on the exact event-driven simulator ({}).\n\n", f.reason);
   }

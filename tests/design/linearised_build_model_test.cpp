@@ -164,15 +164,15 @@ TEST_CASE("Monte Carlo: a kick the model cannot predict runs exactly on every bu
   const CircuitDesign& d = r.chosen.snapped;
   const MonteCarloResult exact = RunMonteCarlo(s, d, evaluator, 200, 42, 2, BuildFidelity::kExact);
   const MonteCarloResult fast = RunMonteCarlo(s, d, evaluator, 200, 42, 2);
-  INFO("kick margin difference " << fast.fidelity.kick_margin_difference << ", other figures' "
+  INFO("kick margin difference " << fast.fidelity.margin_difference_with_kick << ", other figures' "
                                  << fast.fidelity.max_margin_difference << ", bound " << fast.fidelity.bound);
   REQUIRE(fast.fidelity.model == "linearised");
   CHECK(fast.fidelity.kick_exact_builds > 100);
   // A build is counted once: run in full, or on its kick alone, or predicted.
   CHECK(fast.fidelity.exact_builds + fast.fidelity.kick_exact_builds <= 200);
   CHECK(fast.fidelity.checked_builds == 48);  // 16 worst, 16 random, 16 worst without the kick
-  CHECK(fast.fidelity.kick_margin_difference > 0.2);
-  CHECK(fast.fidelity.max_margin_difference < fast.fidelity.kick_margin_difference);
+  CHECK(fast.fidelity.margin_difference_with_kick > 0.2);
+  CHECK(fast.fidelity.max_margin_difference < fast.fidelity.margin_difference_with_kick);
   CHECK(fast.fidelity.exact_builds < 100);
   CHECK(fast.passed == exact.passed);
   CHECK(fast.worst_rmse_m_s == Approx(exact.worst_rmse_m_s).epsilon(0.05));
