@@ -7,7 +7,6 @@
 #include "design/calibration.hpp"
 #include "design/complete_design.hpp"
 #include "design/hand_design.hpp"
-#include "design/parallel_for.hpp"
 #include "design/selection.hpp"
 #include "design/topology_search.hpp"
 #include "design/verdict.hpp"
@@ -40,8 +39,8 @@ struct SearchOutcome {
 
 // Optimises every topology, one after the other, each on all the threads: a candidate's runs go
 // side by side (DesignCost), and so do the E-series sets. One thread per topology left a core
-// idle: three topologies on two cores, or a 1x front end's three beside a 2x front end's one,
-// took 0.62 of the sequential time on the fast AMR where the runs side by side take about half.
+// idle: three topologies on two cores, or a 1x front end's two or three beside a 2x front end's
+// one.
 SearchOutcome OptimiseTopologies(const DesignContext& c, const std::vector<Topology>& topologies,
                                  const DesignOptions& options) {
   const SearchBudget budget{options.global_evaluations, options.local_evaluations, options.seed,
@@ -273,8 +272,8 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
   // profiles and disc; the cheapest feasible one is validated. Ties go to fewer parts (1×).
   auto t0 = start;
   // The front ends search one after the other, each on all the threads (OptimiseTopologies): the
-  // 1x front end has three topologies and the 2x/4x ones one, so a thread per front end left a
-  // core idle for most of the search.
+  // 1x front end has up to three topologies and the 2x/4x ones one, so a thread per front end
+  // left a core idle for most of the search.
   DesignOptions search = options;
   search.validate = false;
   std::vector<DesignResult> found(fronts.size());

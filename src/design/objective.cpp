@@ -63,12 +63,6 @@ std::vector<ProfileScore> NominalScores(const DesignContext& c, const std::vecto
   return {scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(std::min(n, scored.size()))};
 }
 
-// A measure of a run's work: the edges and samples of its profile.
-double WorkOf(const DesignContext& c, const CostRun& r) {
-  const PreparedProfile& p = c.evaluator.experiment().at(r.profile);
-  return static_cast<double>(p.edges.size() + p.t.size()) + 1.0;
-}
-
 // What the scheduler expects a run to take, to hand the longest out first: from the run's own
 // start (WarmupPolicy::CircuitSeconds).
 double ExpectedRunTime(const DesignContext& c, const CostRun& r) {
@@ -141,7 +135,12 @@ std::optional<double> BoundedDesignCost(const DesignContext& c, const CircuitDes
 
 std::vector<double> RunWork(const DesignContext& c, const CircuitDesign& d) {
   std::vector<double> out;
-  for (const CostRun& r : CostRunsOf(c, d)) out.push_back(WorkOf(c, r));
+  // The screen's measure (its run order divides by it): the prepared edges and samples. It is not
+  // ExpectedRunWork, the scheduler's, so that which sets the screen prunes stays as it was.
+  for (const CostRun& r : CostRunsOf(c, d)) {
+    const PreparedProfile& p = c.evaluator.experiment().at(r.profile);
+    out.push_back(static_cast<double>(p.edges.size() + p.t.size()) + 1.0);
+  }
   return out;
 }
 
