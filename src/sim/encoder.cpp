@@ -1,6 +1,7 @@
 #include "sim/encoder.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sim/random.hpp"
@@ -94,28 +95,46 @@ std::vector<double> HoleOffsets(const EncoderModel& e, NormalSource& rng) {
 }
 
 // The points in [0, tb − ta] where the wheel stops or turns (ds/dt changes sign), so that every
-// piece between them is monotonic in s.
-std::vector<double> MonotonicCuts(const std::array<double, 6>& c, double length) {
-  std::vector<double> cuts{0.0};
-  const int probes = 8;
+// piece between them is monotonic in s: 0, at most one per probe span, and the length. A fixed
+// array, not a vector: Edges asks this of every 1 ms interval of the motor grid, most of them
+// with no encoder edge at all (the Pioneer's 20 s runs: ~20 000 intervals, ~2 000 edges).
+struct Cuts {
+  static constexpr int kProbes = 8;
+  std::array<double, kProbes + 2> at{};
+  int size{0};
+};
+Cuts MonotonicCuts(const std::array<double, 6>& c, double length) {
+  Cuts cuts;
+  cuts.at[cuts.size++] = 0.0;
+  constexpr int probes = Cuts::kProbes;
+  // The slope's sign at each probe point, each evaluated once (span p is [x_{p−1}, x_p]).
+  std::array<bool, probes + 1> up{};
+  for (int p = 0; p <= probes; ++p) up[static_cast<size_t>(p)] = DPoly(c, length * p / probes) > 0;
   for (int p = 1; p <= probes; ++p) {
+    if (up[static_cast<size_t>(p - 1)] == up[static_cast<size_t>(p)]) continue;
     const double xa = length * (p - 1) / probes, xb = length * p / probes;
-    if ((DPoly(c, xa) > 0) == (DPoly(c, xb) > 0)) continue;
     double a = xa, b = xb;
     for (int it = 0; it < 60; ++it) {
       const double mid = 0.5 * (a + b);
       if ((DPoly(c, mid) > 0) == (DPoly(c, a) > 0)) a = mid; else b = mid;
     }
-    cuts.push_back(0.5 * (a + b));
+    cuts.at[cuts.size++] = 0.5 * (a + b);
   }
-  cuts.push_back(length);
+  cuts.at[cuts.size++] = length;
   return cuts;
 }
 
 // Level index 2m is the rising edge of cycle m (at m + δ), 2m + 1 its falling edge (m + duty + δ).
 struct Levels {
+  Levels(const EncoderModel& encoder, const std::vector<double>& offsets) : e(encoder), delta(offsets) {
+    for (double d : delta) {
+      dmin = std::min(dmin, d);
+      dmax = std::max(dmax, d);
+    }
+  }
   const EncoderModel& e;
   const std::vector<double>& delta;
+  double dmin{0.0}, dmax{0.0};  ///< the hole offsets' extremes (cycles)
   double Of(long index) const {
     const long m = index >= 0 ? index / 2 : -((-index + 1) / 2);
     const bool rising = index - 2 * m == 0;
@@ -123,16 +142,34 @@ struct Levels {
     return m + (rising ? 0.0 : e.duty_cycle) + delta[static_cast<size_t>(hole)] + e.channel_offset_cycles;
   }
   static bool Rising(long index) { return (index % 2 + 2) % 2 == 0; }
+  /// Whether some level may lie in [lo, hi] (cycles): every rising level lies in
+  /// m + offset + [dmin, dmax] and every falling one in m + offset + duty + [dmin, dmax] for an
+  /// integer m; a band that misses [lo, hi] by more than the slack cannot hold one. The slack,
+  /// 1e-9 cycles plus 1e-12 of the cycle count, covers the rounding of Of's sum and of this
+  /// test's (a few ulps, 2.2e-16 of the count each) many times over.
+  bool MayHoldLevel(double lo, double hi) const {
+    const double slack = 1e-9 + 1e-12 * (std::abs(lo) + std::abs(hi));
+    const auto band_hit = [&](double start) {
+      const double a = lo - start - (dmax - dmin) - slack, b = hi - start + slack;
+      return std::floor(b) >= std::ceil(a);
+    };
+    const double off = e.channel_offset_cycles + dmin;
+    return band_hit(off) || band_hit(off + e.duty_cycle);
+  }
 };
 
-// The edges of one monotonic piece [xa, xb] of interval i, in time order.
-std::vector<std::pair<double, bool>> PieceEdges(const Levels& levels, const std::array<double, 6>& c,
-                                                double ta, double xa, double xb, double k) {
-  std::vector<std::pair<double, bool>> found;
+// The edges of one monotonic piece [xa, xb] of interval i, in time order, into `found` (cleared
+// first; the caller's buffer, so that a piece with no edge allocates nothing).
+void PieceEdges(const Levels& levels, const std::array<double, 6>& c, double ta, double xa, double xb, double k,
+                std::vector<std::pair<double, bool>>& found) {
+  found.clear();
   const double pa = Poly(c, xa) * k, pb = Poly(c, xb) * k;
-  if (pa == pb) return found;
+  if (pa == pb) return;
   const bool forward = pb > pa;
   const double plo = std::min(pa, pb), phi = std::max(pa, pb);
+  // Most 1 ms pieces of a slow encoder hold no edge: a test on the levels' bands saves the
+  // candidates' index arithmetic (two divisions by the hole count each).
+  if (!levels.MayHoldLevel(plo, phi)) return;
   // Candidate level indices whose level lies in (plo, phi]; hole offsets are below ½ cycle.
   const long first = static_cast<long>(std::floor(plo)) * 2 - 2;
   const long last = static_cast<long>(std::floor(phi)) * 2 + 3;
@@ -146,7 +183,6 @@ std::vector<std::pair<double, bool>> PieceEdges(const Levels& levels, const std:
     found.emplace_back(ta + Solve(c, level / k, xa, xb), rising);
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  return found;
 }
 
 }  // namespace
@@ -159,13 +195,15 @@ std::vector<EncoderEdge> EncoderModel::Edges(const MotorTrajectory& motion, Seco
   const double k = CyclesPerMetre();
   std::vector<EncoderEdge> edges;
   const double lo = t0.value(), hi = t1.value();
+  std::vector<std::pair<double, bool>> found;
   for (size_t i = 0; i < motion.intervals(); ++i) {
     const double ta = motion.t(i), tb = motion.t(i + 1);
     if (tb <= lo || ta >= hi) continue;
     const auto& c = motion.coefficients(i);
-    const std::vector<double> cuts = MonotonicCuts(c, tb - ta);
-    for (size_t p = 0; p + 1 < cuts.size(); ++p) {
-      for (const auto& [t, rising] : PieceEdges(levels, c, ta, cuts[p], cuts[p + 1], k)) {
+    const Cuts cuts = MonotonicCuts(c, tb - ta);
+    for (int p = 0; p + 1 < cuts.size; ++p) {
+      PieceEdges(levels, c, ta, cuts.at[static_cast<size_t>(p)], cuts.at[static_cast<size_t>(p + 1)], k, found);
+      for (const auto& [t, rising] : found) {
         if (t >= lo && t < hi) edges.push_back({t, rising});
       }
     }

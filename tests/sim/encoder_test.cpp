@@ -87,6 +87,32 @@ TEST_CASE("Hole errors and jitter are seeded and deterministic") {
   CHECK(offset[3] != Approx(offset[4]).margin(1e-6));
 }
 
+TEST_CASE("Every cycle keeps both edges where most motor intervals hold none, hole errors at their bound") {
+  // Edges passes over a 1 ms motor interval whose range of s misses every level's band (the
+  // holes' extreme offsets around m and m + duty). At 0.05 m/s a 38-hole disc runs at 3.27 Hz,
+  // ~300 intervals per cycle; the hole error (0.05 rad, σ 0.30 cycles) is clamped at
+  // 0.45·min(duty, 1 − duty) = 0.135 cycles, so the bands are as wide as they get, and channel B
+  // adds its 0.25 + 5/360 cycle offset. A band drawn too narrow or on the wrong side drops edges:
+  // two edges of one polarity in a row, a count short, and the per-hole pattern out of step.
+  EncoderModel a = Model(38, 0.3);
+  a.hole_position_error_rad = 0.05;
+  a.phase_error_deg = 5.0;
+  a.seed = 11;
+  const double v = 0.05, f = v * a.CyclesPerMetre(), duration = 30.0;
+  const MotorTrajectory m = Constant(v, -1, duration);
+  for (const EncoderModel& e : {a, a.ChannelB()}) {
+    const auto edges = e.Edges(m, Second(0), Second(duration));
+    std::vector<double> offset;
+    for (size_t i = 0; i < edges.size(); ++i) {
+      if (i > 0) CHECK(edges[i].rising != edges[i - 1].rising);
+      if (edges[i].rising) offset.push_back(edges[i].t * f);
+    }
+    CHECK(static_cast<double>(offset.size()) == Approx(duration * f).margin(1.0));
+    REQUIRE(offset.size() > 38 + 10);
+    for (size_t k = 0; k + 38 < offset.size(); ++k) CHECK(offset[k + 38] - offset[k] == Approx(38.0).margin(1e-9));
+  }
+}
+
 }  // namespace tachopll
 
 namespace tachopll {
