@@ -24,6 +24,9 @@ struct VcoTopSpan {
 };
 VcoTopSpan TopSpan(const ChipModel& chip, const VcoConditions& conditions, const FrequencyWindow& w,
                    Volt vdd);
+/// TopSpan(...).feasible(), the same answer for every input, from as few steps of its two
+/// bisections as tell their results' order (the feasibility maps ask it of every cell).
+bool TopSpanFeasible(const ChipModel& chip, const VcoConditions& conditions, const FrequencyWindow& w, Volt vdd);
 
 /// Whether the chip can read the spec's speed range inside its usable VCO_IN range at every
 /// corner, without a trimmer and with one.

@@ -1,9 +1,12 @@
 // The feasibility maps against the bounds they draw: the window's (the holes that put f_emin above
 // f_vmax, HolesForWindowRatio) and the VCO's usable input range (the lowest speed `check` finds).
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "design/feasibility_map.hpp"
 #include "design/spec_check.hpp"
+#include "design/vco_range.hpp"
+#include "design/vco_sizing.hpp"
 #include "test_support.hpp"
 #include "window/feasibility.hpp"
 #include "window/frequency_window.hpp"
@@ -59,4 +62,40 @@ TEST_CASE("the bandwidth map is infeasible where f_vmax reaches f_emin and feasi
   s.motion.bandwidth = Hertz(m.xs.back());
   s.motion.min_speed = MetresPerSecond(m.ys.back());
   CHECK(CheckSpec(s, "corner", ChipLibrary::Builtin()).verdict.feasible == m.cell.back().back().empty());
+}
+
+TEST_CASE("TopSpanFeasible answers as TopSpan does, across the range's bound and on it") {
+  // AssessRange (every map cell, and check) stops the two bisections of TopSpan as soon as their
+  // brackets tell the order of the results; it must answer as the full bisections would, also on
+  // the bound itself, where the brackets never part. The Pioneer's lowest speed from 0.02 to
+  // 1.2 m/s at 5, 12 and 15 V, with and without the trimmer, crosses the bound each way.
+  const Spec spec = test::PioneerSpec();
+  const ChipModel& chip = *CheckSpec(spec, "test", ChipLibrary::Builtin()).chip;
+  int feasible = 0, infeasible = 0;
+  for (double vdd : {5.0, 12.0, 15.0}) {
+    for (bool trimmed : {false, true}) {
+      Spec s = spec;
+      s.pll.supply = Volt(vdd);
+      const VcoConditions cond = ConditionsFor(s, chip, trimmed);
+      const auto both = [&](double v_min) {
+        s.motion.min_speed = MetresPerSecond(v_min);
+        const FrequencyWindow w = ComputeFrequencyWindow(s);
+        const bool full = TopSpan(chip, cond, w, s.pll.supply).feasible();
+        INFO(vdd << " V, trimmed " << trimmed << ", v_min " << v_min);
+        CHECK(TopSpanFeasible(chip, cond, w, s.pll.supply) == full);
+        return full;
+      };
+      for (int k = 0; k <= 40; ++k) (both(0.02 * std::pow(60.0, k / 40.0)) ? feasible : infeasible) += 1;
+      // The bound on v_min (feasible above it), by bisection, and the points next to it.
+      double lo = 0.02, hi = 1.2;
+      if (both(lo) || !both(hi)) continue;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (both(mid) ? hi : lo) = mid;
+      }
+      for (double v : {lo, hi, std::nextafter(lo, 0.0), std::nextafter(hi, 2.0)}) both(v);
+    }
+  }
+  CHECK(feasible > 20);
+  CHECK(infeasible > 20);
 }
