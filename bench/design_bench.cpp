@@ -9,7 +9,10 @@
 //      log-evenly from 10 Hz to 200 kHz (holes = f_emax·π·d/(g·v_max); the motor's bandwidth
 //      capped at f_emin/5 so that the window stays open), with each design's ratio to the
 //      Pioneer's time. A spec the work budget would refuse (design/work_budget.hpp) is reported
-//      with its estimate; the first within 1.5x of the budget is run past it too.
+//      with its estimate; the first within 1.5x of the budget is run past it too;
+//   3. the exact floor at each sweep point: the time of the fewest exact evaluations issue 12's
+//      scheme itself asks for (finalists, winner, worst Monte Carlo builds) against the target;
+//   4. the search on the averaged model against the exact search.
 // Targets (issue 12): the Pioneer in <= 1.5 s, every spec up to 200 kHz in <= 2x the Pioneer.
 // Run by scripts/bench.
 #include <fmt/format.h>
@@ -18,7 +21,12 @@
 #include <cmath>
 #include <thread>
 
+#include "design/complete_design.hpp"
 #include "design/designer.hpp"
+#include "design/hand_design.hpp"
+#include "design/objective.hpp"
+#include "design/spec_check.hpp"
+#include "design/topology_search.hpp"
 #include "design/work_budget.hpp"
 #include "report/design_files.hpp"
 #include "sim/heap_tuning.hpp"
@@ -58,6 +66,57 @@ Timed Design(const Spec& spec, const std::string& name, int repeats, DesignOptio
 std::string Stages(const StageTimes& t) {
   return fmt::format("optimise {:.2f}, validate {:.2f}, Monte Carlo {:.2f}, disc {:.2f}", t.optimise + t.hand,
                      t.validate, t.tolerance, t.disc);
+}
+
+// The sweep's spec k of kSweepPoints: the Pioneer with f_emax = 10 Hz·(2e4)^(k/(kSweepPoints − 1))
+// (holes rounded) and the motor's bandwidth capped at f_emin/5.
+constexpr int kSweepPoints = 9;
+struct SweepSpec {
+  Spec spec;
+  nlohmann::json json;
+  double f_emax{0.0};
+};
+SweepSpec SweepPoint(const LoadedSpec& pioneer, int k) {
+  SweepSpec out{pioneer.spec, pioneer.json, 0.0};
+  Spec& spec = out.spec;
+  const double d = spec.wheel.diameter.value(), g = spec.encoder.turns_per_wheel_turn;
+  const double vmax = spec.motion.max_speed.value(), vmin = spec.motion.min_speed.value();
+  const double target = 10.0 * std::pow(2e4, static_cast<double>(k) / (kSweepPoints - 1));
+  spec.encoder.holes = std::max(1, static_cast<int>(std::lround(target * M_PI * d / (g * vmax))));
+  out.f_emax = spec.encoder.holes * g * vmax / (M_PI * d);
+  spec.motor.natural_frequency = Hertz(std::min(spec.motor.natural_frequency.value(), out.f_emax * vmin / vmax / 5.0));
+  out.json["encoder"]["holes"] = spec.encoder.holes;
+  out.json["motor"]["natural_frequency_hz"] = spec.motor.natural_frequency.value();
+  return out;
+}
+
+// The wall time (best of `repeats`) of one exact evaluation of a design as the search scores a
+// candidate (DesignCost: every design profile plus the corner runs, on the design's threads), for
+// the datasheet-procedure PC2 design (HandDesign, completed as the optimiser's) on the 1x front end,
+// the fewest SIG edges a design of the spec can see.
+double ExactEvaluationSeconds(Spec spec, int repeats) {
+  spec.pll.front_end = FrontEnd::k1x;
+  const CheckReport check = CheckSpec(spec, "sweep", ChipLibrary::Builtin());
+  const DesignOptions options;
+  const Evaluator evaluator(Experiment(spec, DesignProfiles(spec, check.window), options.seed));
+  const DesignContext c{spec,
+                        *check.chip,
+                        check.window,
+                        evaluator,
+                        spec.pll.supply,
+                        ParseESeries(spec.parts.resistor_series).value_or(ESeries::kE24),
+                        ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12),
+                        check.trimmed,
+                        ConditionsFor(spec, *check.chip, check.trimmed)};
+  CircuitDesign d = HandDesign(spec, *check.chip, PhaseComparator::kPc2, LoopFilterKind::kLagLead);
+  CompleteDesign(c, d);
+  double best = 1e9;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    DesignCost(c, d, nullptr, RunFidelity::kExact, nullptr, options.threads);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
 }
 
 }  // namespace
@@ -100,20 +159,13 @@ int main(int argc, char** argv) {
   fmt::print("2. Encoder top frequency sweep (the Pioneer with holes and motor bandwidth scaled)\n");
   fmt::print("{:>9} {:>6} {:>8} {:>7} {:>6} {:>8} {:>7} {:>9}  {}\n", "f_emax", "holes", "feasible", "design", "files",
              "command", "ratio", "estimate", "stages (s)");
-  const double d = pioneer_spec.wheel.diameter.value(), g = pioneer_spec.encoder.turns_per_wheel_turn;
-  const double vmax = pioneer_spec.motion.max_speed.value(), vmin = pioneer_spec.motion.min_speed.value();
   double worst_ratio = 0.0;
   bool all_run = true, ran_past_budget = false;
-  constexpr int kPoints = 9;
-  for (int k = 0; k < kPoints; ++k) {
-    const double target = 10.0 * std::pow(2e4, static_cast<double>(k) / (kPoints - 1));
-    Spec spec = pioneer_spec;
-    nlohmann::json json = pioneer_loaded.json;
-    spec.encoder.holes = std::max(1, static_cast<int>(std::lround(target * M_PI * d / (g * vmax))));
-    const double f_emax = spec.encoder.holes * g * vmax / (M_PI * d);
-    spec.motor.natural_frequency = Hertz(std::min(spec.motor.natural_frequency.value(), f_emax * vmin / vmax / 5.0));
-    json["encoder"]["holes"] = spec.encoder.holes;
-    json["motor"]["natural_frequency_hz"] = spec.motor.natural_frequency.value();
+  for (int k = 0; k < kSweepPoints; ++k) {
+    const SweepSpec point = SweepPoint(pioneer_loaded, k);
+    const Spec& spec = point.spec;
+    const nlohmann::json& json = point.json;
+    const double f_emax = point.f_emax;
     const double estimate = estimate_of(spec);
     // A spec the budget refuses is reported with its estimate; the first one within
     // kPastBudgetFactor of the budget is also run past it, to show what the refusal saves the
@@ -144,9 +196,38 @@ int main(int argc, char** argv) {
              worst_ratio <= 2.0 && all_run ? "met" : "MISSED",
              all_run ? "" : "; specs refused by the work budget count as missed");
 
-  // 3. The averaged search model against the exact search (the design's default): the optimiser
+  // 3. What the 2x target leaves for exact runs. Issue 12 asks the exact simulator to validate the
+  // search's finalists, the winner and the Monte Carlo's worst builds. Counted at their fewest, in
+  // evaluations of the design profiles: the winner once plus its validation's extra runs
+  // (kValidationEquivalents), then one topology's kSearchFinalists and the 16 worst builds the
+  // Monte Carlo checks (monte_carlo.cpp kWorstChecked; it checks 16 random ones too). No search,
+  // no disc sweep, no files: a floor under any design loop that does so, whatever its search model.
+  constexpr double kWinnerEvaluations = 1.0 + kValidationEquivalents;
+  constexpr double kSchemeEvaluations = kWinnerEvaluations + kSearchFinalists + 16.0;
+  fmt::print("3. The exact floor: one exact evaluation of a design (DesignCost: the design profiles and corner runs\n"
+             "   of the datasheet-procedure PC2 design on the 1x front end, best of 3); the winner's validation\n"
+             "   ({:.0f} evaluations) and the issue's scheme at its least ({:.0f}: that, {} finalists, 16 worst Monte\n"
+             "   Carlo builds), against 2x the Pioneer's command ({:.2f} s)\n",
+             kWinnerEvaluations, kSchemeEvaluations, kSearchFinalists, 2 * base);
+  fmt::print("{:>9} {:>10} {:>12} {:>16} {:>16}\n", "f_emax", "1 eval (s)", "evals in 2x", "validation (s)",
+             "scheme (s)");
+  double winner_from = 0.0, scheme_from = 0.0;
+  for (int k = 0; k < kSweepPoints; ++k) {
+    const SweepSpec point = SweepPoint(pioneer_loaded, k);
+    const double t = ExactEvaluationSeconds(point.spec, 3);
+    const double winner_s = kWinnerEvaluations * t, scheme_s = kSchemeEvaluations * t;
+    if (winner_s > 2 * base && winner_from == 0.0) winner_from = point.f_emax;
+    if (scheme_s > 2 * base && scheme_from == 0.0) scheme_from = point.f_emax;
+    fmt::print("{:>6.0f} Hz {:>10.4f} {:>12.0f} {:>8.2f} {:>6.2f}x {:>8.2f} {:>6.2f}x\n", point.f_emax, t,
+               2 * base / t, winner_s, winner_s / base, scheme_s, scheme_s / base);
+  }
+  const auto from = [](double f) { return f > 0.0 ? fmt::format("from {:.0f} Hz up", f) : std::string("nowhere"); };
+  fmt::print("Above 2x the Pioneer: the winner's exact validation alone {}, the scheme's floor {}\n\n",
+             from(winner_from), from(scheme_from));
+
+  // 4. The averaged search model against the exact search (the design's default): the optimiser
   // and the E-series screen on the averaged model where it holds and pays, the finalists exact.
-  fmt::print("3. Search on the averaged model (sim/averaged_pll_simulator.hpp) vs the exact search, no validation\n");
+  fmt::print("4. Search on the averaged model (sim/averaged_pll_simulator.hpp) vs the exact search, no validation\n");
   fmt::print("{:<20} {:>9} {:>9} {:>10} {:>10} {:>8} {:>9} {:>10}  {}\n", "sample", "t exact", "t avg", "cost exact",
              "cost avg", "cost +%", "avg runs", "exact runs", "parts");
   for (const char* name : {"pioneer-2dx", "geared-motor-12ppr", "fast-amr-500line"}) {

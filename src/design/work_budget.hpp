@@ -37,6 +37,9 @@ struct WorkEstimate {
 /// and the old fit refused it at 64 s.
 inline constexpr double kEventsPerSecond = 2.8e7;
 inline constexpr double kSecondsPerRun = 1.6e-4;
+/// The validation's runs beyond one evaluation of the design profiles (its checks, the paper's
+/// runs with their baselines, the temperature corners), in design-profile evaluations.
+inline constexpr double kValidationEquivalents = 3.0;
 /// The bound on any one command's simulation on 2 cores (s).
 inline constexpr double kWorkBudgetS = 60.0;
 
