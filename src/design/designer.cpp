@@ -94,7 +94,7 @@ Finding NoTopology() {
 // Validate → tolerance analysis → verdict, on the chosen design.
 void Finish(const DesignContext& c, const DesignOptions& options, DesignResult& r) {
   auto t0 = std::chrono::steady_clock::now();
-  r.validation = ValidateDesign(c, r.chosen, options.seed);
+  r.validation = ValidateDesign(c, r.chosen, options.seed, options.threads);
   r.times.validate = Lap(t0);
   r.tolerance = RunMonteCarlo(c.spec, r.chosen.snapped, c.evaluator, options.monte_carlo_builds,
                               options.seed, options.threads);

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "design/parallel_for.hpp"
 #include "design/variation.hpp"
 
 
@@ -26,53 +27,92 @@ const ProfileScore* FindScore(const std::vector<ProfileScore>& scores, ProfileId
 
 namespace {
 
-// The nominal board at the hot and cold ends of the range, calibrated at the calibration
-// temperature: the paper's profiles and the hold at the highest speed, where the drift is largest.
-void TemperatureCorners(const DesignContext& c, const CircuitDesign& design, Validation& v) {
-  const Experiment& design_experiment = c.evaluator.experiment();
-  for (bool hot : {true, false}) {
-    const BuildVariation corner = TemperatureCorner(c.spec, c.chip, hot);
-    const CircuitDesign board = AtTemperature(AtCalibration(design, corner), corner, c.spec.environment.calibration_c);
-    PllCircuit circuit = BuildCircuit(c.spec, board);
-    circuit.pc2_leakage = Ampere(0.0);
-    for (size_t i = 0; i < design_experiment.size(); ++i) {
-      const ProfileId id = design_experiment.at(i).profile.id();
-      if (id != ProfileId::kSquare && id != ProfileId::kTriangle && id != ProfileId::kChirp &&
-          id != ProfileId::kHoldMaxSpeed) {
-        continue;
-      }
-      ProfileScore s = design_experiment.RunAndScore(circuit, i);
-      s.profile += fmt::format("@{:g}C", corner.temperature_c);
-      s.temperature_c = corner.temperature_c;
-      v.scores.push_back(s);
-    }
-  }
+bool IsPaperProfile(ProfileId id) {
+  return id == ProfileId::kSquare || id == ProfileId::kTriangle || id == ProfileId::kChirp;
 }
 
 }  // namespace
 
-Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::uint64_t seed) {
-  Validation v;
+Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::uint64_t seed, int threads) {
   const PllCircuit circuit = BuildCircuit(c.spec, chosen.snapped);
   const Experiment& design = c.evaluator.experiment();
   ScenarioOptions o;
   o.baseline_holes = {c.spec.encoder.holes};
   const int fine = FineEncoderHoles(c.spec);
   if (fine != c.spec.encoder.holes) o.baseline_holes.push_back(fine);
-  // The winner is simulated again on the very runs the optimiser scored it on: the paper's
-  // profiles with their time series and baselines, the holds for their scores.
+  const Evaluator checks(Experiment(c.spec, CheckProfiles(c.spec, c.w), seed));
+  // The nominal board at the hot and cold ends of the range, calibrated at the calibration
+  // temperature: the paper's profiles and the hold at the highest speed, where the drift is largest.
+  struct Corner {
+    double temperature_c{0.0};
+    PllCircuit circuit;
+  };
+  std::vector<Corner> corners;
+  for (bool hot : {true, false}) {
+    const BuildVariation corner = TemperatureCorner(c.spec, c.chip, hot);
+    const CircuitDesign board = AtTemperature(AtCalibration(chosen.snapped, corner), corner, c.spec.environment.calibration_c);
+    PllCircuit at = BuildCircuit(c.spec, board);
+    at.pc2_leakage = Ampere(0.0);
+    corners.push_back({corner.temperature_c, at});
+  }
+  std::vector<size_t> corner_profiles;
   for (size_t i = 0; i < design.size(); ++i) {
     const ProfileId id = design.at(i).profile.id();
-    if (id == ProfileId::kSquare || id == ProfileId::kTriangle || id == ProfileId::kChirp) {
-      v.runs.push_back(RunScenario(design, i, circuit, o));
-      v.scores.push_back(v.runs.back().score);
+    if (IsPaperProfile(id) || id == ProfileId::kHoldMaxSpeed) corner_profiles.push_back(i);
+  }
+
+  // Every run is a job of its own, written to its own slot and gathered in the order below, so
+  // the validation is the same on any thread count: the design profiles (the paper's with their
+  // time series and baselines: the winner simulated again on the very runs the optimiser scored
+  // it on), the checks, the temperature corners.
+  const size_t n_design = design.size(), n_corner = corners.size() * corner_profiles.size();
+  std::vector<ScenarioResult> scenario(n_design);
+  std::vector<ProfileScore> design_scores(n_design), corner_scores(n_corner);
+  std::vector<ProfileScore> check_scores;
+  const size_t jobs = n_design + 1 + n_corner;
+  const auto run = [&](int job) {
+    const size_t k = static_cast<size_t>(job);
+    if (k < n_design) {
+      if (IsPaperProfile(design.at(k).profile.id())) {
+        scenario[k] = RunScenario(design, k, circuit, o);
+        design_scores[k] = scenario[k].score;
+      } else {
+        design_scores[k] = design.RunAndScore(circuit, k);
+      }
+    } else if (k == n_design) {
+      check_scores = checks.Score(circuit);
     } else {
-      v.scores.push_back(design.RunAndScore(circuit, i));
+      const size_t j = k - n_design - 1;
+      const Corner& corner = corners[j / corner_profiles.size()];
+      ProfileScore s = design.RunAndScore(corner.circuit, corner_profiles[j % corner_profiles.size()]);
+      s.profile += fmt::format("@{:g}C", corner.temperature_c);
+      s.temperature_c = corner.temperature_c;
+      corner_scores[j] = s;
+    }
+  };
+  // The paper's runs with their baselines (the fine encoder's edges) first, then the corners'
+  // paper runs, then the rest: the long jobs start first, the short ones fill in.
+  std::vector<int> order;
+  for (size_t k = 0; k < n_design; ++k) {
+    if (IsPaperProfile(design.at(k).profile.id())) order.push_back(static_cast<int>(k));
+  }
+  for (size_t j = 0; j < n_corner; ++j) {
+    if (IsPaperProfile(design.at(corner_profiles[j % corner_profiles.size()]).profile.id())) {
+      order.push_back(static_cast<int>(n_design + 1 + j));
     }
   }
-  const Evaluator checks(Experiment(c.spec, CheckProfiles(c.spec, c.w), seed));
-  for (const ProfileScore& s : checks.Score(circuit)) v.scores.push_back(s);
-  TemperatureCorners(c, chosen.snapped, v);
+  for (size_t k = 0; k < jobs; ++k) {
+    if (std::find(order.begin(), order.end(), static_cast<int>(k)) == order.end()) order.push_back(static_cast<int>(k));
+  }
+  ParallelForInOrder(order, threads, run);
+
+  Validation v;
+  for (size_t k = 0; k < n_design; ++k) {
+    if (IsPaperProfile(design.at(k).profile.id())) v.runs.push_back(std::move(scenario[k]));
+    v.scores.push_back(design_scores[k]);
+  }
+  for (const ProfileScore& s : check_scores) v.scores.push_back(s);
+  for (const ProfileScore& s : corner_scores) v.scores.push_back(s);
   return v;
 }
 

@@ -31,7 +31,8 @@ std::vector<Profile> CheckProfiles(const Spec& spec, const FrequencyWindow& wind
 
 /// Validates the chosen design: its scores on the design experiment (as the optimiser scored
 /// it), the check profiles, and the paper's profiles with the baselines for the report.
-Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::uint64_t seed);
+/// Its runs go side by side on `threads` threads; the result is the same on any thread count.
+Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::uint64_t seed, int threads = 1);
 
 /// The score of profile `id` in a set of scores, or nullptr.
 const ProfileScore* FindScore(const std::vector<ProfileScore>& scores, ProfileId id);

@@ -1,5 +1,5 @@
 // Issue 12: "deterministic for a given seed whatever the thread count". A candidate's runs, the
-// E-series screen's sets and the Monte Carlo's builds run on threads (ParallelFor gives each
+// E-series screen's sets, the validation's runs and the Monte Carlo's builds run on threads (ParallelFor gives each
 // thread a fixed set of indices, ParallelForInOrder the next one free); every result is stored by
 // its index, so the outputs must be the same bytes on any thread count. What this catches: a stage whose result depends on how
 // the work was split (a shared accumulator, a "best so far" read across threads, a data race).
