@@ -28,7 +28,8 @@ std::vector<double> CalibrationSpeeds(const Spec& spec, int points) {
 
 Calibration CalibrateAt(const Spec& spec, const CircuitDesign& board, const std::vector<double>& speeds) {
   std::vector<std::pair<double, double>> measured;
-  for (double u : speeds) measured.emplace_back(LockedReadoutVoltage(spec, board, MetresPerSecond(u)), u);
+  const PllCircuit circuit = BuildCircuit(spec, board);  // once, not per speed
+  for (double u : speeds) measured.emplace_back(LockedReadoutVoltage(spec, board, circuit, MetresPerSecond(u)), u);
   std::sort(measured.begin(), measured.end());
   Calibration cal;
   // The contract's line (speed = (V − offset)·k) through the end points of the table.
@@ -53,9 +54,12 @@ namespace {
 double Residual(const Spec& spec, const CircuitDesign& board, const Calibration& cal) {
   double worst = 0.0;
   const double vmin = spec.motion.min_speed.value(), vmax = spec.motion.max_speed.value();
+  // The board's circuit once for its 101 speeds: building it per speed was most of the
+  // calibration check's time, which every search candidate pays (CompleteDesign).
+  const PllCircuit circuit = BuildCircuit(spec, board);
   for (int i = 0; i <= 100; ++i) {
     const double u = vmin + (vmax - vmin) * i / 100.0;
-    worst = std::max(worst, std::abs(cal.Speed(LockedReadoutVoltage(spec, board, MetresPerSecond(u))) - u));
+    worst = std::max(worst, std::abs(cal.Speed(LockedReadoutVoltage(spec, board, circuit, MetresPerSecond(u))) - u));
   }
   return worst;
 }
