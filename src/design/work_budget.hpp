@@ -28,9 +28,9 @@ struct WorkEstimate {
 /// command on the samples and the sweep, the margin for what the estimate does not know: the
 /// Monte Carlo's exact re-runs near a limit (kRerunFraction, work_budget.cpp) and its kick runs
 /// where it runs the kick alone (monte_carlo.cpp). A design at the edge of its spec re-runs more:
-/// the sweep's 4-hole point, whose design fails its RMSE on most builds, takes about 4x its
-/// estimate (6.9 s against 1.6 s); a spec estimated near the budget that did so would run a few
-/// minutes. The fit before it
+/// the sweep's 4-hole point, whose design fails its RMSE on most builds, takes about 2x its
+/// estimate (3.6 s against 1.6 s; 6.9 s before stop 27 made the encoder's edges cheaper); a spec
+/// estimated near the budget that did so would run a few minutes. The fit before it
 /// (1.5e7 events/s, 0.3 ms per run) was 2.4 ... 3.1x, kept that high while the Monte Carlo re-ran
 /// every build whose kick it could not predict (the Pioneer with 1772 holes: 70 s, 963 builds
 /// exact); since the kick runs exactly on its own (monte_carlo.cpp), that spec designs in 22 s,
