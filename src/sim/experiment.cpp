@@ -152,14 +152,16 @@ PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const 
 }
 
 const std::vector<EncoderEdge>& Experiment::EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked,
-                                                    std::vector<EncoderEdge>& storage) const {
+                                                    std::vector<EncoderEdge>& storage,
+                                                    std::vector<EncoderEdge>& drawn) const {
   const PreparedProfile& q = prepared_.at(i);
   // The nominal disc's edges are shared, not copied (a copy per run, megabytes at a motor-shaft
   // encoder's rate).
   if (!ImperfectDisc() || disc_seed == seed_) return kicked || q.kick_s < 0 ? q.edges : q.unkicked_edges;
-  std::vector<EncoderEdge> edges =
-      EncoderModel::FromSpec(spec_, disc_seed).SigEdges(q.motion, Second(q.t_begin), q.motion.end());
-  storage = kicked && q.kick_s >= 0 ? Kicked(edges, q.kick_s, q.KickShiftS(), q.t_end) : Until(std::move(edges), q.t_end);
+  // Another disc's edges are drawn once per profile: a kick's two runs (kicked and plain) share
+  // them, which halves the edges the Monte Carlo's kick-only builds draw.
+  if (drawn.empty()) drawn = EncoderModel::FromSpec(spec_, disc_seed).SigEdges(q.motion, Second(q.t_begin), q.motion.end());
+  storage = kicked && q.kick_s >= 0 ? Kicked(drawn, q.kick_s, q.KickShiftS(), q.t_end) : Until(drawn, q.t_end);
   return storage;
 }
 
@@ -186,12 +188,12 @@ Experiment::Run Experiment::RunProfile(const PllCircuit& circuit, size_t i, std:
   const PreparedProfile& q = prepared_.at(i);
   PllCircuit dense = circuit;
   dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
-  std::vector<EncoderEdge> storage;
-  const PllRunResult raw = PllSimulator(dense).Run(EdgesOn(i, disc_seed, true, storage), RunOptions(circuit, i));
+  std::vector<EncoderEdge> storage, drawn;
+  const PllRunResult raw = PllSimulator(dense).Run(EdgesOn(i, disc_seed, true, storage, drawn), RunOptions(circuit, i));
   Run out{Decimated(raw, q.dense), {}, {}, {}};
   out.score = Score(out.pll, i);
   if (q.kick_s >= 0) {
-    out.plain_dense = PllSimulator(dense).Run(EdgesOn(i, disc_seed, false, storage), RunOptions(circuit, i));
+    out.plain_dense = PllSimulator(dense).Run(EdgesOn(i, disc_seed, false, storage, drawn), RunOptions(circuit, i));
     // Without its reference run the kick's response is not measured: the run does not count as
     // locked (the bound on work stopped it).
     if (out.plain_dense.status != SimulationStatus::kReachedEnd) out.score.locked = false;

@@ -162,10 +162,11 @@ class Experiment {
  private:
   PllRunOptions RunOptions(const PllCircuit& circuit, size_t i) const;
   /// Profile i's edges on disc `disc_seed`: the prepared ones (no copy) for the experiment's own
-  /// disc or a perfect one (every seed gives the same edges), else a fresh draw written to
-  /// `storage` (the returned reference points there).
+  /// disc or a perfect one (every seed gives the same edges), else the disc's edges drawn into
+  /// `drawn` (once: left as they are when not empty) and this run's written to `storage` (the
+  /// returned reference points there).
   const std::vector<EncoderEdge>& EdgesOn(size_t i, std::uint64_t disc_seed, bool kicked,
-                                          std::vector<EncoderEdge>& storage) const;
+                                          std::vector<EncoderEdge>& storage, std::vector<EncoderEdge>& drawn) const;
 
   Spec spec_;
   std::uint64_t seed_;
