@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include <fmt/format.h>
 
@@ -40,21 +41,17 @@ Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::
   o.baseline_holes = {c.spec.encoder.holes};
   const int fine = FineEncoderHoles(c.spec);
   if (fine != c.spec.encoder.holes) o.baseline_holes.push_back(fine);
-  const Evaluator checks(Experiment(c.spec, CheckProfiles(c.spec, c.w), seed));
   // The nominal board at the hot and cold ends of the range, calibrated at the calibration
   // temperature: the paper's profiles and the hold at the highest speed, where the drift is largest.
-  struct Corner {
-    double temperature_c{0.0};
-    PllCircuit circuit;
-  };
-  std::vector<Corner> corners;
-  for (bool hot : {true, false}) {
+  const auto corner_circuit = [&](bool hot, double& temperature_c) {
     const BuildVariation corner = TemperatureCorner(c.spec, c.chip, hot);
     const CircuitDesign board = AtTemperature(AtCalibration(chosen.snapped, corner), corner, c.spec.environment.calibration_c);
     PllCircuit at = BuildCircuit(c.spec, board);
     at.pc2_leakage = Ampere(0.0);
-    corners.push_back({corner.temperature_c, at});
-  }
+    temperature_c = corner.temperature_c;
+    return at;
+  };
+  constexpr size_t kCorners = 2;  // hot, then cold
   std::vector<size_t> corner_profiles;
   for (size_t i = 0; i < design.size(); ++i) {
     const ProfileId id = design.at(i).profile.id();
@@ -65,29 +62,37 @@ Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::
   // the validation is the same on any thread count: the design profiles (the paper's with their
   // time series and baselines: the winner simulated again on the very runs the optimiser scored
   // it on), the checks, the temperature corners.
-  const size_t n_design = design.size(), n_corner = corners.size() * corner_profiles.size();
+  // A job that throws leaves its exception in its slot, and the lowest job's is rethrown after
+  // the join: the one the sequential order (design profiles, checks, corners) met first.
+  const size_t n_design = design.size(), n_corner = kCorners * corner_profiles.size();
   std::vector<ScenarioResult> scenario(n_design);
   std::vector<ProfileScore> design_scores(n_design), corner_scores(n_corner);
   std::vector<ProfileScore> check_scores;
   const size_t jobs = n_design + 1 + n_corner;
+  std::vector<std::exception_ptr> failed(jobs);
   const auto run = [&](int job) {
     const size_t k = static_cast<size_t>(job);
-    if (k < n_design) {
-      if (IsPaperProfile(design.at(k).profile.id())) {
-        scenario[k] = RunScenario(design, k, circuit, o);
-        design_scores[k] = scenario[k].score;
+    try {
+      if (k < n_design) {
+        if (IsPaperProfile(design.at(k).profile.id())) {
+          scenario[k] = RunScenario(design, k, circuit, o);
+          design_scores[k] = scenario[k].score;
+        } else {
+          design_scores[k] = design.RunAndScore(circuit, k);
+        }
+      } else if (k == n_design) {
+        check_scores = Evaluator(Experiment(c.spec, CheckProfiles(c.spec, c.w), seed)).Score(circuit);
       } else {
-        design_scores[k] = design.RunAndScore(circuit, k);
+        const size_t j = k - n_design - 1;
+        double temperature_c = 0.0;
+        const PllCircuit at = corner_circuit(j / corner_profiles.size() == 0, temperature_c);
+        ProfileScore score = design.RunAndScore(at, corner_profiles[j % corner_profiles.size()]);
+        score.profile += fmt::format("@{:g}C", temperature_c);
+        score.temperature_c = temperature_c;
+        corner_scores[j] = score;
       }
-    } else if (k == n_design) {
-      check_scores = checks.Score(circuit);
-    } else {
-      const size_t j = k - n_design - 1;
-      const Corner& corner = corners[j / corner_profiles.size()];
-      ProfileScore s = design.RunAndScore(corner.circuit, corner_profiles[j % corner_profiles.size()]);
-      s.profile += fmt::format("@{:g}C", corner.temperature_c);
-      s.temperature_c = corner.temperature_c;
-      corner_scores[j] = s;
+    } catch (...) {
+      failed[k] = std::current_exception();
     }
   };
   // The paper's runs with their baselines (the fine encoder's edges) first, then the corners'
@@ -105,6 +110,9 @@ Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::
     if (std::find(order.begin(), order.end(), static_cast<int>(k)) == order.end()) order.push_back(static_cast<int>(k));
   }
   ParallelForInOrder(order, threads, run);
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
+  }
 
   Validation v;
   for (size_t k = 0; k < n_design; ++k) {
