@@ -10,8 +10,8 @@
 //      capped at f_emin/5 so that the window stays open), with each design's ratio to the
 //      Pioneer's time. A spec the work budget would refuse (design/work_budget.hpp) is reported
 //      with its estimate; the first within 1.5x of the budget is run past it too;
-//   3. the exact floor at each sweep point: the time of the fewest exact evaluations issue 12's
-//      scheme itself asks for (finalists, winner, worst Monte Carlo builds) against the target;
+//   3. the exact runs at each sweep point: how many exact evaluations fit in the target, and the
+//      time of issue 12's scheme (finalists, winner, worst Monte Carlo builds) with no search;
 //   4. the search on the averaged model against the exact search.
 // Targets (issue 12): the Pioneer in <= 1.5 s, every spec up to 200 kHz in <= 2x the Pioneer.
 // Run by scripts/bench.
@@ -91,8 +91,8 @@ SweepSpec SweepPoint(const LoadedSpec& pioneer, int k) {
 }
 
 // The wall time (best of `repeats`) of one exact evaluation of a design as the search scores a
-// candidate (DesignCost: every design profile plus the corner runs, on the design's threads), for
-// the datasheet-procedure PC2 design (HandDesign, completed as the optimiser's) on the 1x front end,
+// candidate (DesignCost: every design profile plus the corner runs) on one thread, for the
+// datasheet-procedure PC2 design (HandDesign, completed as the optimiser's) on the 1x front end,
 // the fewest SIG edges a design of the spec can see.
 double ExactEvaluationSeconds(Spec spec, int repeats) {
   spec.pll.front_end = FrontEnd::k1x;
@@ -113,7 +113,7 @@ double ExactEvaluationSeconds(Spec spec, int repeats) {
   double best = 1e9;
   for (int i = 0; i < repeats; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    DesignCost(c, d, nullptr, RunFidelity::kExact, nullptr, options.threads);
+    DesignCost(c, d, nullptr, RunFidelity::kExact, nullptr, 1);
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return best;
@@ -197,33 +197,35 @@ int main(int argc, char** argv) {
              all_run ? "" : "; specs refused by the work budget count as missed");
 
   // 3. What the 2x target leaves for exact runs. Issue 12 asks the exact simulator to validate the
-  // search's finalists, the winner and the Monte Carlo's worst builds. Counted at their fewest, in
-  // evaluations of the design profiles: the winner once plus its validation's extra runs
-  // (kValidationEquivalents), then one topology's kSearchFinalists and the 16 worst builds the
-  // Monte Carlo checks (monte_carlo.cpp kWorstChecked; it checks 16 random ones too). No search,
-  // no disc sweep, no files: a floor under any design loop that does so, whatever its search model.
-  constexpr double kWinnerEvaluations = 1.0 + kValidationEquivalents;
-  constexpr double kSchemeEvaluations = kWinnerEvaluations + kSearchFinalists + 16.0;
-  fmt::print("3. The exact floor: one exact evaluation of a design (DesignCost: the design profiles and corner runs\n"
-             "   of the datasheet-procedure PC2 design on the 1x front end, best of 3); the winner's validation\n"
-             "   ({:.0f} evaluations) and the issue's scheme at its least ({:.0f}: that, {} finalists, 16 worst Monte\n"
-             "   Carlo builds), against 2x the Pioneer's command ({:.2f} s)\n",
-             kWinnerEvaluations, kSchemeEvaluations, kSearchFinalists, 2 * base);
-  fmt::print("{:>9} {:>10} {:>12} {:>16} {:>16}\n", "f_emax", "1 eval (s)", "evals in 2x", "validation (s)",
-             "scheme (s)");
-  double winner_from = 0.0, scheme_from = 0.0;
+  // search's finalists, the winner and the Monte Carlo's worst builds. Counted in evaluations of
+  // the design profiles (a Monte Carlo build runs them without DesignCost's corner runs, a few
+  // per cent of the events at high rates), on two cores used perfectly (half the one-thread
+  // time), with no search, no validation beyond them and no files: at the issue's plurals'
+  // fewest (2 finalists, the winner, 2 worst builds) a floor under any scheme the issue's text
+  // allows, and at this code's counts (kSearchFinalists of one topology, the winner, the 16
+  // worst builds the Monte Carlo checks: monte_carlo.cpp kWorstChecked) the least it can cost.
+  constexpr double kBarestEvaluations = 2.0 + 1.0 + 2.0;
+  constexpr double kBuiltEvaluations = kSearchFinalists + 1.0 + 16.0;
+  fmt::print("3. The exact runs against the target: one exact evaluation of a design on one thread (DesignCost: the\n"
+             "   design profiles and corner runs of the datasheet-procedure PC2 design on the 1x front end, best\n"
+             "   of 3), how many fit in 2x the Pioneer's command ({:.2f} s) on two cores used perfectly, and the\n"
+             "   time of the issue's scheme at its barest ({:.0f}: 2 finalists, the winner, 2 worst Monte Carlo builds)\n"
+             "   and as built here ({:.0f}: {} finalists, the winner, 16 worst builds), without any search\n",
+             2 * base, kBarestEvaluations, kBuiltEvaluations, kSearchFinalists);
+  fmt::print("{:>9} {:>10} {:>12} {:>16} {:>16}\n", "f_emax", "1 eval (s)", "evals in 2x", "barest (s)", "as built (s)");
+  double barest_from = 0.0, built_from = 0.0;
   for (int k = 0; k < kSweepPoints; ++k) {
     const SweepSpec point = SweepPoint(pioneer_loaded, k);
     const double t = ExactEvaluationSeconds(point.spec, 3);
-    const double winner_s = kWinnerEvaluations * t, scheme_s = kSchemeEvaluations * t;
-    if (winner_s > 2 * base && winner_from == 0.0) winner_from = point.f_emax;
-    if (scheme_s > 2 * base && scheme_from == 0.0) scheme_from = point.f_emax;
+    const double barest_s = kBarestEvaluations * t / 2, built_s = kBuiltEvaluations * t / 2;
+    if (barest_s > 2 * base && barest_from == 0.0) barest_from = point.f_emax;
+    if (built_s > 2 * base && built_from == 0.0) built_from = point.f_emax;
     fmt::print("{:>6.0f} Hz {:>10.4f} {:>12.0f} {:>8.2f} {:>6.2f}x {:>8.2f} {:>6.2f}x\n", point.f_emax, t,
-               2 * base / t, winner_s, winner_s / base, scheme_s, scheme_s / base);
+               2 * base / (t / 2), barest_s, barest_s / base, built_s, built_s / base);
   }
   const auto from = [](double f) { return f > 0.0 ? fmt::format("from {:.0f} Hz up", f) : std::string("nowhere"); };
-  fmt::print("Above 2x the Pioneer: the winner's exact validation alone {}, the scheme's floor {}\n\n",
-             from(winner_from), from(scheme_from));
+  fmt::print("Above 2x the Pioneer with no search at all: the barest scheme {}, the scheme as built {}\n\n",
+             from(barest_from), from(built_from));
 
   // 4. The averaged search model against the exact search (the design's default): the optimiser
   // and the E-series screen on the averaged model where it holds and pays, the finalists exact.

@@ -25,7 +25,8 @@ struct WorkEstimate {
 
 /// The cost model, fitted to `design` on the samples and the benchmark's sweep (bench/design_bench):
 /// events per second and seconds per run on one core. Stop 26's fit: 1.3 ... 1.7x the measured
-/// command on the samples and the sweep, the margin for what the estimate does not know: the
+/// command on the samples and the sweep (1.3 ... 2.2x since stop 27 made the work outside the
+/// simulated events cheaper), the margin for what the estimate does not know: the
 /// Monte Carlo's exact re-runs near a limit (kRerunFraction, work_budget.cpp) and its kick runs
 /// where it runs the kick alone (monte_carlo.cpp). A design at the edge of its spec re-runs more:
 /// the sweep's 4-hole point, whose design fails its RMSE on most builds, takes about 2x its
