@@ -18,10 +18,12 @@ namespace {
 // The runs behind one evaluation of a design beyond the design profiles themselves: the hold with
 // the leakage at both signs and the kick at both threshold ends (each kick runs twice).
 constexpr double kCornerRunsPerEvaluation = 6.0;
-// Snapped neighbourhood sets simulated per topology and the disc sweep's points (the validation's
-// extra runs: kValidationEquivalents, work_budget.hpp).
+// Snapped neighbourhood sets simulated per topology, the disc sweep's points, the validation's
+// extra runs (checks, paper runs with their baselines, temperature corners) in design-profile
+// equivalents.
 constexpr double kSnapSets = 128.0;
 constexpr double kDiscPoints = 9.0;
+constexpr double kValidationEquivalents = 3.0;
 // The Monte Carlo at its linearised fidelity (monte_carlo.cpp): the model's exact runs (one per
 // dynamic axis, about 20), the 32 check builds, and the re-runs near the limit (taken as 5 % of
 // the builds; a design at the edge of its spec re-runs more, and its estimate is low by that).

@@ -30,7 +30,7 @@ struct WorkEstimate {
 /// Monte Carlo's exact re-runs near a limit (kRerunFraction, work_budget.cpp) and its kick runs
 /// where it runs the kick alone (monte_carlo.cpp). A design at the edge of its spec re-runs more:
 /// the sweep's 4-hole point, whose design fails its RMSE on most builds, takes about 2x its
-/// estimate (3.6 s against 1.6 s; 6.9 s before stop 27 made the encoder's edges cheaper); a spec
+/// estimate (3.3 s against 1.6 s; 6.5 s before stop 27 made the encoder's edges cheaper); a spec
 /// estimated near the budget that did so would run a few minutes. The fit before it
 /// (1.5e7 events/s, 0.3 ms per run) was 2.4 ... 3.1x, kept that high while the Monte Carlo re-ran
 /// every build whose kick it could not predict (the Pioneer with 1772 holes: 70 s, 963 builds
@@ -38,9 +38,6 @@ struct WorkEstimate {
 /// and the old fit refused it at 64 s.
 inline constexpr double kEventsPerSecond = 2.8e7;
 inline constexpr double kSecondsPerRun = 1.6e-4;
-/// The validation's runs beyond one evaluation of the design profiles (its checks, the paper's
-/// runs with their baselines, the temperature corners), in design-profile evaluations.
-inline constexpr double kValidationEquivalents = 3.0;
 /// The bound on any one command's simulation on 2 cores (s).
 inline constexpr double kWorkBudgetS = 60.0;
 
