@@ -75,6 +75,7 @@ add_library(tachopll_core STATIC
   src/sim/loop_settling.cpp
   src/sim/pll_simulator.cpp
   src/sim/averaged_pll_simulator.cpp
+  src/sim/small_signal_pll_model.cpp
   src/sim/standstill_detector.cpp
   src/sim/direction_detector.cpp
   src/sim/run_size.cpp

@@ -27,6 +27,14 @@ struct SearchFidelity {
   /// The finalists disagreed beyond kSearchFidelityBound: the whole neighbourhood was scored
   /// exactly.
   bool fallback{false};
+  /// RunFidelity::kSmallSignal: the global stage ran on the small-signal model, the local stage
+  /// and the E-series screen exactly.
+  bool small_signal{false};
+  int small_signal_runs{0};           ///< profile runs on the small-signal model
+  /// |exact − small-signal|/exact cost at the global stage's optimum.
+  double global_rel_difference{0.0};
+  /// That disagreement passed kSmallSignalGlobalBound: the global stage was rerun exactly.
+  bool global_fallback{false};
 };
 
 /// One topology's best design and how it scored.

@@ -92,7 +92,7 @@ double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<Pr
     scored[static_cast<size_t>(i)] = c.evaluator.ScoreProfile(r.circuit, r.profile, fidelity);
   });
   if (runs) {
-    for (const ProfileScore& s : scored) ++(s.averaged ? runs->averaged : runs->exact);
+    for (const ProfileScore& s : scored) ++(s.averaged ? runs->averaged : s.small_signal ? runs->small_signal : runs->exact);
   }
   const double cost = AddConstraintCost(c, d, c.evaluator.Cost(scored));
   if (scores_out) *scores_out = NominalScores(c, scored);

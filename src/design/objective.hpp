@@ -21,6 +21,7 @@ namespace tachopll {
 struct CostRuns {
   int averaged{0};
   int exact{0};
+  int small_signal{0};
 };
 double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out,
                   RunFidelity fidelity = RunFidelity::kExact, CostRuns* runs = nullptr, int threads = 1);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "design/constraints.hpp"
 #include "design/eseries_snap.hpp"
 #include "design/objective.hpp"
@@ -165,7 +167,41 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   mo.global_max_evaluations = budget.global_evaluations;
   mo.local_max_evaluations = budget.local_evaluations;
   mo.relative_tolerance = 1e-4;
-  cand.summary = Minimize(objective, box.x0, box.lower, box.upper, mo);
+  if (budget.fidelity == RunFidelity::kSmallSignal) {
+    // The global stage on the small-signal model, then BOBYQA exactly from its optimum. Where the
+    // two models disagree at that optimum by more than kSmallSignalGlobalBound, the model did not
+    // hold for this design and the whole search is rerun exactly.
+    fid.small_signal = true;
+    CostRuns surrogate_runs;
+    const Objective surrogate = [&](const std::vector<double>& x) {
+      return DesignCost(c, FromParameters(c, t, x), nullptr, RunFidelity::kSmallSignal, &surrogate_runs, threads);
+    };
+    MinimizerOptions global = mo, local = mo;
+    global.local_algorithm.clear();
+    local.global_algorithm.clear();
+    const MinimizationSummary g = Minimize(surrogate, box.x0, box.lower, box.upper, global);
+    fid.small_signal_runs = surrogate_runs.small_signal;
+    const Objective exact_objective = [&](const std::vector<double>& x) {
+      return DesignCost(c, FromParameters(c, t, x), nullptr, RunFidelity::kExact, &search_runs, threads);
+    };
+    MinimizationSummary l = Minimize(exact_objective, g.x, box.lower, box.upper, local);
+    fid.global_rel_difference = std::abs(l.initial_cost - g.final_cost) / std::max(l.initial_cost, 1e-12);
+    search_runs.exact += surrogate_runs.exact;
+    if (fid.global_rel_difference > kSmallSignalGlobalBound) {
+      fid.global_fallback = true;
+      cand.summary = Minimize(exact_objective, box.x0, box.lower, box.upper, mo);
+      cand.summary.message = fmt::format(
+          "the small-signal global stage disagreed with the exact cost by {:.0f} % at its optimum (bound {:.0f} %): "
+          "exact search, {}",
+          100 * fid.global_rel_difference, 100 * kSmallSignalGlobalBound, cand.summary.message);
+    } else {
+      cand.summary = l;
+      cand.summary.message = fmt::format("{} on the small-signal model, {} small-signal evaluations; {} exact", g.message,
+                                         g.evaluations, l.message);
+    }
+  } else {
+    cand.summary = Minimize(objective, box.x0, box.lower, box.upper, mo);
+  }
   cand.ideal = FromParameters(c, t, cand.summary.x);
   cand.ideal_cost = cand.summary.final_cost;
   fid.averaged_runs = search_runs.averaged;
@@ -178,7 +214,7 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   std::vector<std::vector<ProfileScore>> scores(n);
   std::vector<CostRuns> runs(n);
   std::vector<bool> pruned(n, false);
-  if (budget.fidelity == RunFidelity::kExact) {
+  if (budget.fidelity != RunFidelity::kAveraged) {
     NeighbourhoodScores screen = ScreenNeighbourhood(c, sets, cand.ideal, threads);
     exact = std::move(screen.cost);
     scores = std::move(screen.scores);

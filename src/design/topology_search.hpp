@@ -14,10 +14,14 @@ struct SearchBudget {
   int global_evaluations{100};  ///< GN_DIRECT_L
   int local_evaluations{100};   ///< LN_BOBYQA
   std::uint64_t seed{42};
-  /// The optimiser's and the E-series screen's model (the finalists always run exactly).
+  /// The optimiser's and the E-series screen's model (the finalists always run exactly);
+  /// kSmallSignal: the global stage's alone (the local stage and the screen run exactly).
   RunFidelity fidelity{RunFidelity::kExact};
 };
 
+/// The largest relative disagreement |exact − small-signal|/exact of the costs at the global
+/// stage's optimum (RunFidelity::kSmallSignal) before the global stage is rerun exactly.
+inline constexpr double kSmallSignalGlobalBound = 0.5;
 /// E-series sets re-scored on the exact simulator after the averaged screen, per topology.
 inline constexpr int kSearchFinalists = 8;
 /// The largest relative disagreement of the two models on a finalist's cost before the whole

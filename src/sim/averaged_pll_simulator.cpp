@@ -89,9 +89,84 @@ Intervals XorHigh(double lag, double d) {
   return out;
 }
 
+// The comparator ripple's Fourier series at the reading (AveragedPllSimulator's comment): for
+// k = 1, 2, … calls fn(c_k, H_k), c_k the comparator waveform's k-th coefficient (drive units:
+// V for PC1, A for PC2) and H_k its transfer to the reading at k·f, through the loop's
+// 1/(1 + L), until the rest is bounded below kRippleTolLsb LSB or kMaxHarmonics.
+template <typename Fn>
+void ForEachRippleHarmonic(const PllCircuit& c, double duty, double lsb, double vc, double vin, double phi, double f,
+                           Fn&& fn) {
+  if (!(f > 0)) return;
+  const bool pc1 = c.comparator == PhaseComparator::kPc1;
+  const double r4 = c.filter.kind == LoopFilterKind::kLagLead ? c.filter.r4.value() : 0.0;
+  const double r = c.filter.r3.value() + c.filter.drive_resistance.value() + r4;
+  const double c2 = c.filter.c2.value(), vdd = c.vdd.value(), leak = c.pc2_leakage.value();
+  Intervals iv;
+  double amplitude = 0.0, loop_gain = 0.0;
+  const double kf = c.vco.GainHzPerV(vin);
+  if (pc1) {
+    iv = XorHigh(Frac(phi), duty);
+    amplitude = vdd;
+    loop_gain = 2.0 * vdd * kf;
+  } else {
+    const double p = std::clamp(phi, -1.0, 1.0);
+    const double pulse = p > 0 ? (vdd - vc) / r : -vc / r;
+    if (p > 0) iv.Add(0.0, p);
+    if (p < 0) iv.Add(1.0 + p, 1.0);
+    amplitude = pulse - leak;
+    loop_gain = kf * std::abs(pulse);
+  }
+  if (iv.n == 0 || amplitude == 0.0) return;
+  const double tol = kRippleTolLsb * lsb;
+  const Complex j(0.0, 1.0);
+  // e^{−j2πk·a} and e^{−j2πk·b} by recurrence in k.
+  std::array<Complex, 8> za{}, zb{}, wa{}, wb{};
+  for (int i = 0; i < iv.n; ++i) {
+    za[static_cast<size_t>(i)] = std::polar(1.0, -kTwoPi * iv.a[static_cast<size_t>(i)]);
+    zb[static_cast<size_t>(i)] = std::polar(1.0, -kTwoPi * iv.b[static_cast<size_t>(i)]);
+    wa[static_cast<size_t>(i)] = za[static_cast<size_t>(i)];
+    wb[static_cast<size_t>(i)] = zb[static_cast<size_t>(i)];
+  }
+  for (int k = 1; k <= kMaxHarmonics; ++k) {
+    const double w = kTwoPi * k * f;
+    const Complex s = j * w;
+    Complex h;
+    Complex to_vco_in;
+    if (pc1) {
+      to_vco_in = (1.0 + s * (r4 * c2)) / (1.0 + s * (r * c2));
+      h = c.filter.read_c2_node ? 1.0 / (1.0 + s * (r * c2)) : to_vco_in;
+    } else {
+      to_vco_in = r4 + 1.0 / (s * c2);
+      h = c.filter.read_c2_node ? 1.0 / (s * c2) : to_vco_in;
+    }
+    for (const PostFilterStage& st : c.filter.post) h *= st.Gain() / (1.0 + s * st.TimeConstant());
+    h /= 1.0 + loop_gain * to_vco_in / s;
+    // |c_k| ≤ n·amplitude/(πk): once that bound times |H| is below tol the rest is too (|H| falls).
+    const double bound = iv.n * std::abs(amplitude) / (kTwoPi * 0.5 * k) * std::abs(h);
+    Complex ck(0.0, 0.0);
+    for (int i = 0; i < iv.n; ++i) {
+      const size_t u = static_cast<size_t>(i);
+      ck += wa[u] - wb[u];
+      wa[u] *= za[u];
+      wb[u] *= zb[u];
+    }
+    ck *= amplitude / (j * (kTwoPi * k));
+    fn(ck, h);
+    if (bound < tol) break;
+  }
+}
+
 }  // namespace
 
 double XorMeanDrive(double lag, double duty) { return XorMean(Frac(lag), duty); }
+
+double ComparatorRippleRms(const PllCircuit& c, double sig_duty, double vc, double vin, double phi, double f_hz) {
+  const double lsb = c.adc.vref.value() / std::ldexp(1.0, c.adc.bits);
+  double sum = 0.0;
+  ForEachRippleHarmonic(c, std::clamp(sig_duty, 0.01, 0.99), lsb, vc, vin, phi, f_hz,
+                        [&](const Complex& ck, const Complex& h) { sum += 2.0 * std::norm(ck * h); });
+  return std::sqrt(sum);
+}
 
 AveragedPllSimulator::AveragedPllSimulator(const PllCircuit& circuit, double sig_duty)
     : c_(circuit), duty_(std::clamp(sig_duty, 0.01, 0.99)) {}
@@ -212,64 +287,13 @@ class AveragedRun {
 };
 
 double AveragedRun::Ripple(double vc, double vin, double phi, double f, double psi) const {
-  if (!(f > 0)) return 0.0;
-  Intervals iv;
-  double amplitude = 0.0, loop_gain = 0.0;
-  const double kf = c_.vco.GainHzPerV(vin);
-  if (pc1_) {
-    iv = XorHigh(Frac(phi), duty_);
-    amplitude = vdd_;
-    loop_gain = 2.0 * vdd_ * kf;
-  } else {
-    const double p = std::clamp(phi, -1.0, 1.0);
-    const double pulse = p > 0 ? (vdd_ - vc) / r_ : -vc / r_;
-    if (p > 0) iv.Add(0.0, p);
-    if (p < 0) iv.Add(1.0 + p, 1.0);
-    amplitude = pulse - leak_;
-    loop_gain = kf * std::abs(pulse);
-  }
-  if (iv.n == 0 || amplitude == 0.0) return 0.0;
-  const double tol = kRippleTolLsb * lsb_;
-  const Complex j(0.0, 1.0);
-  // e^{−j2πk·a}, e^{−j2πk·b} and e^{j2πkψ} by recurrence in k.
-  std::array<Complex, 8> za{}, zb{}, wa{}, wb{};
-  for (int i = 0; i < iv.n; ++i) {
-    za[static_cast<size_t>(i)] = std::polar(1.0, -kTwoPi * iv.a[static_cast<size_t>(i)]);
-    zb[static_cast<size_t>(i)] = std::polar(1.0, -kTwoPi * iv.b[static_cast<size_t>(i)]);
-    wa[static_cast<size_t>(i)] = za[static_cast<size_t>(i)];
-    wb[static_cast<size_t>(i)] = zb[static_cast<size_t>(i)];
-  }
   const Complex zpsi = std::polar(1.0, kTwoPi * psi);
   Complex wpsi = zpsi;
   double sum = 0.0;
-  for (int k = 1; k <= kMaxHarmonics; ++k) {
-    const double w = kTwoPi * k * f;
-    const Complex s = j * w;
-    Complex h;
-    Complex to_vco_in;
-    if (pc1_) {
-      to_vco_in = (1.0 + s * (r4_ * c2_)) / (1.0 + s * (r_ * c2_));
-      h = c_.filter.read_c2_node ? 1.0 / (1.0 + s * (r_ * c2_)) : to_vco_in;
-    } else {
-      to_vco_in = r4_ + 1.0 / (s * c2_);
-      h = c_.filter.read_c2_node ? 1.0 / (s * c2_) : to_vco_in;
-    }
-    for (size_t i = 0; i < tau_.size(); ++i) h *= gain_[i] / (1.0 + s * tau_[i]);
-    h /= 1.0 + loop_gain * to_vco_in / s;
-    // |c_k| ≤ n·amplitude/(πk): once that bound times |H| is below tol the rest is too (|H| falls).
-    const double bound = iv.n * std::abs(amplitude) / (kTwoPi * 0.5 * k) * std::abs(h);
-    Complex ck(0.0, 0.0);
-    for (int i = 0; i < iv.n; ++i) {
-      const size_t u = static_cast<size_t>(i);
-      ck += wa[u] - wb[u];
-      wa[u] *= za[u];
-      wb[u] *= zb[u];
-    }
-    ck *= amplitude / (j * (kTwoPi * k));
+  ForEachRippleHarmonic(c_, duty_, lsb_, vc, vin, phi, f, [&](const Complex& ck, const Complex& h) {
     sum += 2.0 * std::real(ck * h * wpsi);
     wpsi *= zpsi;
-    if (bound < tol) break;
-  }
+  });
   return sum;
 }
 

@@ -13,6 +13,12 @@ namespace tachopll {
 /// D = d + ½ − 2·|S ∩ V| (d = ½: D = 2ℓ on [0, ½], 2 − 2ℓ on [½, 1)).
 double XorMeanDrive(double lag, double duty);
 
+/// The RMS (V) at the reading of the comparator ripple AveragedPllSimulator adds back at a
+/// sample: the quasi-static periodic steady state at SIG frequency `f_hz`, C2 at `vc`, mean
+/// VCO_IN `vin` and comparator phase `phi` (PC1: the lag in cycles; PC2: the pulse width in
+/// cycles), RMS² = Σ_k 2·|c_k·H_k|² over the same harmonics.
+double ComparatorRippleRms(const PllCircuit& c, double sig_duty, double vc, double vin, double phi, double f_hz);
+
 /// Where the averaged model may stand in for the event-driven one on a run, and its step.
 struct AveragedValidity {
   bool valid{false};

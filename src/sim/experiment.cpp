@@ -6,12 +6,16 @@
 #include "sim/averaged_pll_simulator.hpp"
 #include "sim/loop_settling.hpp"
 #include "sim/run_size.hpp"
+#include "sim/small_signal_pll_model.hpp"
 
 namespace tachopll {
 namespace {
 
 // An averaged sample's cost in averaged steps (its ripple series), for the choice of model.
 constexpr double kAveragedSampleCost = 5.0;
+// A small-signal grid point's cost (its matrix exponentials) in exact events, for the choice of
+// model.
+constexpr double kSmallSignalGridPointCost = 200.0;
 // Input periods before a phase kick from which its runs are sampled densely.
 constexpr double kDenseLeadPeriods = 4.0;
 
@@ -108,6 +112,7 @@ Experiment::Experiment(const Spec& spec, const std::vector<Profile>& profiles, s
   const EncoderModel encoder = EncoderModel::FromSpec(spec, seed);
   // SIG's duty: channel A's for 1×; a doubler's SIG feeds PC2 only, which ignores it.
   sig_duty_ = encoder.multiplier == 1 ? encoder.duty_cycle : 0.5;
+  sig_cycles_per_metre_ = encoder.SigCyclesPerMetre();
   for (const Profile& p : profiles) prepared_.push_back(Prepare(spec, p, encoder, warmup));
 }
 
@@ -235,9 +240,48 @@ bool Experiment::AveragedPays(const PllCircuit& circuit, size_t i) const {
   return steps + kAveragedSampleCost * samples < static_cast<double>(q.edges.size());
 }
 
+std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircuit& circuit, size_t i) const {
+  const PreparedProfile& q = prepared_.at(i);
+  if (!std::isnan(q.unlocked_vco_in)) return std::nullopt;
+  PllCircuit dense = circuit;
+  dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
+  const SmallSignalPllModel model(dense, sig_duty_);
+  const PllRunOptions o = RunOptions(circuit, i);
+  SmallSignalRun kicked = model.Run(q.motion, sig_cycles_per_metre_, o, q.kick_s, q.kick_cycles, q.score_from_s);
+  if (kicked.pll.status != SimulationStatus::kReachedEnd) return std::nullopt;
+  Run out{Decimated(kicked.pll, q.dense), {}, {}, {}};
+  out.score = Score(out.pll, i);
+  Metrics& m = out.score.metrics;
+  m.rmse_m_s = std::sqrt(m.rmse_m_s * m.rmse_m_s + kicked.ripple_mean_square);
+  out.score.small_signal = true;
+  if (q.kick_s >= 0) {
+    SmallSignalRun plain = model.Run(q.motion, sig_cycles_per_metre_, o, -1.0, 0.0, q.score_from_s);
+    if (plain.pll.status != SimulationStatus::kReachedEnd) return std::nullopt;
+    out.plain_dense = std::move(plain.pll);
+    out.score.ringing = KickRinging(kicked.pll, out.plain_dense, i);
+    out.kicked_dense = std::move(kicked.pll);
+  }
+  return out;
+}
+
+bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
+  const PreparedProfile& q = prepared_.at(i);
+  if (!std::isnan(q.unlocked_vco_in)) return false;
+  // A sample costs about an exact event, a grid point (two matrix exponentials) about
+  // kSmallSignalGridPointCost (bench/fidelity_bench); a kick is two runs.
+  const double span = std::log(std::max(q.sig_max_hz, 1e-6) / std::max(q.sig_min_hz, 1e-6));
+  const double points = 1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span);
+  const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
+  const double runs = q.kick_s >= 0 ? 2.0 : 1.0;
+  return runs * (samples + kSmallSignalGridPointCost * points) < ExpectedRunWork(q, RunStartS(circuit, i));
+}
+
 ProfileScore Experiment::RunAndScore(const PllCircuit& circuit, size_t i, RunFidelity fidelity) const {
   if (fidelity == RunFidelity::kAveraged && AveragedPays(circuit, i)) {
     if (std::optional<Run> run = RunProfileAveraged(circuit, i)) return run->score;
+  }
+  if (fidelity == RunFidelity::kSmallSignal && SmallSignalPays(circuit, i)) {
+    if (std::optional<Run> run = RunProfileSmallSignal(circuit, i)) return run->score;
   }
   return RunAndScore(circuit, i);
 }

@@ -78,9 +78,11 @@ struct PreparedProfile {
   double sig_min_hz{0.0}, sig_max_hz{0.0};
 };
 
-/// Which model runs a profile: the exact event-driven simulator, or the averaged model wherever
-/// it holds for the circuit (AveragedPllSimulator::Validity) and the exact one elsewhere.
-enum class RunFidelity { kExact, kAveraged };
+/// Which model runs a profile: the exact event-driven simulator, the averaged model wherever
+/// it holds for the circuit (AveragedPllSimulator::Validity) and the exact one elsewhere, or the
+/// small-signal model (SmallSignalPllModel) wherever it costs less than the exact run and the
+/// exact one elsewhere (an unlocked start; a run of few edges).
+enum class RunFidelity { kExact, kAveraged, kSmallSignal };
 
 /// One profile scored for one circuit.
 struct ProfileScore {
@@ -96,6 +98,7 @@ struct ProfileScore {
   double temperature_c{std::numeric_limits<double>::quiet_NaN()};  ///< a temperature corner's (NaN: calibration)
   Ringing ringing;           ///< phase-kick-min-speed only
   bool averaged{false};      ///< run on the averaged model (RunFidelity::kAveraged where it held)
+  bool small_signal{false};  ///< run on the small-signal model (RunFidelity::kSmallSignal where it paid)
 };
 
 /// The one definition of a validation experiment: which profiles, their warm-up, the encoder
@@ -144,7 +147,15 @@ class Experiment {
   /// Whether the averaged model holds for this circuit on profile i and costs less than the exact
   /// run (its steps and samples against the profile's edges).
   bool AveragedPays(const PllCircuit& circuit, size_t i) const;
-  /// Profile i at `fidelity`: averaged where it holds and pays, else exact.
+  /// Profile i on the small-signal model (SmallSignalPllModel, a perfect disc), scored as
+  /// RunProfile scores, its RMSE with the comparator ripple the model leaves out of its samples
+  /// added in quadrature; nullopt for an unlocked start or a failed run.
+  std::optional<Run> RunProfileSmallSignal(const PllCircuit& circuit, size_t i) const;
+  /// Whether the small-signal model costs less than the exact run of profile i (its samples and
+  /// grid points against the edges from the run's start).
+  bool SmallSignalPays(const PllCircuit& circuit, size_t i) const;
+  /// Profile i at `fidelity`: averaged where it holds and pays, small-signal where it pays, else
+  /// exact.
   ProfileScore RunAndScore(const PllCircuit& circuit, size_t i, RunFidelity fidelity) const;
   /// SIG's duty (the encoder's for 1×; the averaged model's PC1 uses it).
   double sig_duty() const { return sig_duty_; }
@@ -172,6 +183,7 @@ class Experiment {
   std::uint64_t seed_;
   WarmupPolicy warmup_;
   double sig_duty_{0.5};
+  double sig_cycles_per_metre_{0.0};
   std::vector<PreparedProfile> prepared_;
 };
 

@@ -1,0 +1,114 @@
+// The small-signal model (sim/small_signal_pll_model.hpp) against the exact simulator on the
+// fast AMR's committed design, whose loop (f_u ≈ 570 Hz) runs well below SIG (3.2 … 32 kHz): its
+// locked state, its dynamics on the paper's profiles, a loop that cannot be stable, and the
+// search that runs its global stage on it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+
+#include "design/design_file.hpp"
+#include "design/designer.hpp"
+#include "sim/experiment.hpp"
+#include "sim/small_signal_pll_model.hpp"
+#include "test_support.hpp"
+#include "window/frequency_window.hpp"
+
+using namespace tachopll;
+
+namespace {
+
+struct FastAmr {
+  LoadedDesign loaded;
+  FrequencyWindow w;
+  Experiment ex;
+  PllCircuit circuit;
+  FastAmr()
+      : loaded(LoadDesignFile(test::SourcePath("reports/fast-amr-500line/design.json"), ChipLibrary::Builtin())),
+        w(ComputeFrequencyWindow(loaded.spec)),
+        ex(loaded.spec, DesignProfiles(loaded.spec, w), 1),
+        circuit(BuildCircuit(loaded.spec, loaded.design)) {}
+  size_t Index(ProfileId id) const { return *ex.Find(id); }
+};
+
+double Mean(const std::vector<double>& x) { return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size()); }
+
+}  // namespace
+
+TEST_CASE("The small-signal model holds the locked reading of the exact simulator at the top speed") {
+  // Locked at a constant SIG frequency the model sits at its equilibrium Ax + Bf + e = 0: V̄ the
+  // VCO law's input for f, so the calibrated reading is the exact run's mean (which differs only
+  // by the ripple and the disc's pattern, both averaging out) to within a fraction of an LSB.
+  const FastAmr a;
+  const size_t i = a.Index(ProfileId::kHoldMaxSpeed);
+  const Experiment::Run exact = a.ex.RunProfile(a.circuit, i);
+  const std::optional<Experiment::Run> small = a.ex.RunProfileSmallSignal(a.circuit, i);
+  REQUIRE(small);
+  REQUIRE(small->pll.samples.size() == exact.pll.samples.size());
+  const std::vector<double> ss = Speeds(small->pll);
+  // One LSB in m/s: the calibration's slope times VREF/2^bits.
+  const double lsb = a.circuit.adc.vref.value() / std::ldexp(1.0, a.circuit.adc.bits);
+  const double lsb_m_s = std::abs(a.circuit.calibration.Speed(2.0 * lsb) - a.circuit.calibration.Speed(lsb));
+  CHECK(std::abs(Mean(ss) - Mean(Speeds(exact.pll))) < 0.5 * lsb_m_s);
+  CHECK(std::abs(Mean(ss) - a.loaded.spec.motion.max_speed.value()) < 2 * a.loaded.spec.requirements.max_error.value());
+  CHECK(small->score.cycle_slips == 0);
+  CHECK(small->score.small_signal);
+}
+
+TEST_CASE("The small-signal model follows the exact simulator's reading through the square and the triangle") {
+  // bench/fidelity_bench section 2: RMSE 0.00342 against 0.00336 (square) and 0.00170 against
+  // 0.00175 (triangle), lags to 0.01 ms. (This loop runs far below SIG, so the comparator's
+  // sampling delay hardly matters here; the next test is the one that needs it.)
+  const FastAmr a;
+  for (ProfileId id : {ProfileId::kSquare, ProfileId::kTriangle}) {
+    const size_t i = a.Index(id);
+    INFO(a.ex.at(i).profile.name());
+    const ProfileScore exact = a.ex.RunAndScore(a.circuit, i);
+    const std::optional<Experiment::Run> small = a.ex.RunProfileSmallSignal(a.circuit, i);
+    REQUIRE(small);
+    CHECK(small->score.metrics.rmse_m_s == Approx(exact.metrics.rmse_m_s).epsilon(0.1));
+    CHECK(small->score.metrics.lag_s == Approx(exact.metrics.lag_s).epsilon(0.05));
+    // The phase error of the square's transitions (0.357 against 0.474 cycles); the triangle's is
+    // mostly the disc's hole pattern, which the model leaves out (0.046 against 0.130).
+    if (id == ProfileId::kSquare) CHECK(small->score.max_phase_error_cycles == Approx(exact.max_phase_error_cycles).epsilon(0.3));
+    // It pays here: 20 s at up to 32 kHz of SIG against 20 000 samples.
+    CHECK(a.ex.SmallSignalPays(a.circuit, i));
+  }
+}
+
+TEST_CASE("A PC2 loop without R4 runs away on the small-signal model") {
+  // R4 = 0: C2 integrates the pulses and the VCO integrates V, a double integrator with the
+  // comparator's delay in the loop, which no gain makes stable. The run counts the most slips.
+  // (Without the delay the double integrator would only be marginal and not run away: tried.)
+  FastAmr a;
+  a.circuit.filter.r4 = Ohm(0.0);
+  const std::optional<Experiment::Run> small = a.ex.RunProfileSmallSignal(a.circuit, a.Index(ProfileId::kSquare));
+  REQUIRE(small);
+  CHECK(small->score.cycle_slips == 20);
+  CHECK_FALSE(small->score.locked);
+}
+
+TEST_CASE("The small-signal model refuses an unlocked start") {
+  const FastAmr a;
+  const Experiment ex(a.loaded.spec, {NamedProfile(ProfileId::kUnlockedStart, a.loaded.spec, a.w)}, 1);
+  CHECK_FALSE(ex.RunProfileSmallSignal(a.circuit, 0));
+  CHECK_FALSE(ex.SmallSignalPays(a.circuit, 0));
+}
+
+TEST_CASE("The search with its global stage on the small-signal model designs the geared motor no worse") {
+  // Measured (stop 28): cost 0.0013188 against the exact search's 0.0013398, 1266 exact runs
+  // against 2311 (GN_DIRECT_L's 100 candidates scored mostly on the small-signal model, BOBYQA
+  // and the E-series screen exactly). The check: no worse, fewer exact runs, and no fallback.
+  const Spec spec = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
+  DesignOptions exact, small;
+  exact.validate = small.validate = false;
+  small.search_fidelity = RunFidelity::kSmallSignal;
+  const DesignResult e = RunDesign(spec, "geared", ChipLibrary::Builtin(), exact);
+  const DesignResult s = RunDesign(spec, "geared", ChipLibrary::Builtin(), small);
+  REQUIRE(e.chosen.topology == s.chosen.topology);
+  CHECK(s.chosen.cost <= e.chosen.cost * (1 + 1e-9));
+  CHECK(s.chosen.fidelity.small_signal);
+  CHECK_FALSE(s.chosen.fidelity.global_fallback);
+  CHECK(s.chosen.fidelity.small_signal_runs > 0);
+  CHECK(s.chosen.fidelity.exact_runs < e.chosen.fidelity.exact_runs);
+}
