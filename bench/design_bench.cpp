@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
   fmt::print("Above 2x the Pioneer with no search at all: the barest scheme {}, the scheme as built {}\n\n",
              from(barest_from), from(built_from));
 
-  // 4. The averaged search model against the exact search (the design's default): the optimiser
+  // 4. The averaged search model against the exact search (the reference): the optimiser
   // and the E-series screen on the averaged model where it holds and pays, the finalists exact.
   fmt::print("4. Search on the averaged model (sim/averaged_pll_simulator.hpp) vs the exact search, no validation\n");
   fmt::print("{:<20} {:>9} {:>9} {:>10} {:>10} {:>8} {:>9} {:>10}  {}\n", "sample", "t exact", "t avg", "cost exact",
@@ -236,6 +236,7 @@ int main(int argc, char** argv) {
     const Spec spec = LoadSpecFile(dir + "/designs/" + name + ".json");
     DesignOptions exact_options, averaged_options;
     exact_options.validate = averaged_options.validate = false;
+    exact_options.search_fidelity = RunFidelity::kExact;
     averaged_options.search_fidelity = RunFidelity::kAveraged;
     const Timed e = Design(spec, name, 1, exact_options), a = Design(spec, name, 1, averaged_options);
     int averaged_runs = 0, exact_runs = 0;

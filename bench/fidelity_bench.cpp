@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
     const Spec spec = LoadSpecFile(dir + "/designs/" + name + ".json");
     DesignOptions exact_options, small_options;
     exact_options.validate = small_options.validate = false;
+    exact_options.search_fidelity = RunFidelity::kExact;
     small_options.search_fidelity = RunFidelity::kSmallSignal;
     DesignResult e, s;
     const double te = Seconds([&] { e = RunDesign(spec, name, ChipLibrary::Builtin(), exact_options); }, 1);

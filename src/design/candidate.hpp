@@ -23,7 +23,7 @@ struct SearchFidelity {
   /// alternative (BoundedDesignCost; exact search only)
   int pruned_sets{0};
   double max_rel_difference{0.0};     ///< max |exact − screened|/exact cost over the finalists
-  double winner_rel_difference{0.0};  ///< the same for the set chosen
+  double winner_rel_difference{0.0};  ///< the same for the set chosen (kSmallSignal: its small-signal cost)
   /// The finalists disagreed beyond kSearchFidelityBound: the whole neighbourhood was scored
   /// exactly.
   bool fallback{false};

@@ -26,9 +26,12 @@ struct DesignOptions {
   int threads{2};
   int global_evaluations{100};   ///< per topology (GN_DIRECT_L: deterministic, draws no numbers)
   int local_evaluations{100};    ///< per topology (LN_BOBYQA)
-  /// The optimiser's and the E-series screen's model: averaged where it holds and pays (the
-  /// finalists re-scored exactly), or exact throughout (the reference for the benchmark).
-  RunFidelity search_fidelity{RunFidelity::kExact};
+  /// The optimiser's model. kSmallSignal (the default): the global stage on the small-signal
+  /// model where it pays, the local stage and the E-series screen exact, the whole search exact
+  /// where the two disagree at the global optimum beyond kSmallSignalGlobalBound. kAveraged: the
+  /// optimiser and the screen averaged where it holds and pays (the finalists re-scored exactly).
+  /// kExact: exact throughout (the reference for the benchmarks).
+  RunFidelity search_fidelity{RunFidelity::kSmallSignal};
   double min_yield{0.95};        ///< a design meets the spec when nominal passes and yield ≥ this
   bool validate{true};           ///< false: stop after choosing the parts (no validation,
                                  ///< tolerance analysis or netlist)

@@ -181,6 +181,9 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     local.global_algorithm.clear();
     const MinimizationSummary g = Minimize(surrogate, box.x0, box.lower, box.upper, global);
     fid.small_signal_runs = surrogate_runs.small_signal;
+    // Where the model paid on no run (a slow encoder: every run was exact) the search was the
+    // exact one, restarted at the global optimum; it is reported as exact.
+    fid.small_signal = surrogate_runs.small_signal > 0;
     const Objective exact_objective = [&](const std::vector<double>& x) {
       return DesignCost(c, FromParameters(c, t, x), nullptr, RunFidelity::kExact, &search_runs, threads);
     };
@@ -188,12 +191,22 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     fid.global_rel_difference = std::abs(l.initial_cost - g.final_cost) / std::max(l.initial_cost, 1e-12);
     search_runs.exact += surrogate_runs.exact;
     if (fid.global_rel_difference > kSmallSignalGlobalBound) {
+      // The exact search, and the better of its optimum and the local stage's already run: the
+      // result is never worse than the exact search's.
       fid.global_fallback = true;
       cand.summary = Minimize(exact_objective, box.x0, box.lower, box.upper, mo);
+      const bool kept_local = l.final_cost < cand.summary.final_cost;
+      if (kept_local) {
+        cand.summary.final_cost = l.final_cost;
+        cand.summary.x = l.x;
+        cand.summary.termination = l.termination;
+      }
+      cand.summary.evaluations += l.evaluations;
       cand.summary.message = fmt::format(
           "the small-signal global stage disagreed with the exact cost by {:.0f} % at its optimum (bound {:.0f} %): "
-          "exact search, {}",
-          100 * fid.global_rel_difference, 100 * kSmallSignalGlobalBound, cand.summary.message);
+          "exact search, {}; {} exact from the small-signal optimum{}",
+          100 * fid.global_rel_difference, 100 * kSmallSignalGlobalBound, cand.summary.message, l.message,
+          kept_local ? " (kept: lower)" : "");
     } else {
       cand.summary = l;
       cand.summary.message = fmt::format("{} on the small-signal model, {} small-signal evaluations; {} exact", g.message,
@@ -277,6 +290,13 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     }
   }
   cand.cost = best;
+  if (fid.small_signal && std::isfinite(best)) {
+    // How far the two models disagree on the set chosen (design.json fidelity).
+    CostRuns r;
+    const double small = DesignCost(c, cand.snapped, nullptr, RunFidelity::kSmallSignal, &r, threads);
+    fid.small_signal_runs += r.small_signal;
+    fid.winner_rel_difference = std::abs(best - small) / std::max(best, 1e-12);
+  }
   cand.loop = AnalyseLoop(c.spec, cand.snapped);
   cand.violations = Findings(ConstraintViolations(c, cand.snapped));
   return cand;

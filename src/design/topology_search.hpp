@@ -21,7 +21,7 @@ struct SearchBudget {
 
 /// The largest relative disagreement |exact − small-signal|/exact of the costs at the global
 /// stage's optimum (RunFidelity::kSmallSignal) before the global stage is rerun exactly.
-inline constexpr double kSmallSignalGlobalBound = 0.5;
+inline constexpr double kSmallSignalGlobalBound = 0.25;
 /// E-series sets re-scored on the exact simulator after the averaged screen, per topology.
 inline constexpr int kSearchFinalists = 8;
 /// The largest relative disagreement of the two models on a finalist's cost before the whole

@@ -193,17 +193,29 @@ json FrontEndsJson(const DesignResult& r) {
   return out;
 }
 
-// The fidelities the design ran at (issue 12's contract): every optimiser candidate on the exact
-// event-driven simulator; the Monte Carlo's builds as tolerance.fidelity says. exact_runs counts
-// evaluations of the whole design experiment (every profile) on the exact simulator.
+// The fidelities the design ran at (issue 12's contract): the chosen topology's search (its global
+// stage on the small-signal model, or exact where that fell back or was not asked for); the Monte
+// Carlo's builds as tolerance.fidelity says. exact_runs counts evaluations of the whole design
+// experiment (every profile) on the exact simulator; search_rel_difference is
+// |exact − small-signal|/exact of the chosen set's cost.
 json FidelityJson(const DesignResult& r) {
   int search = 0;
   for (const Candidate& c : r.candidates) search += c.summary.evaluations;
   const MonteCarloFidelity& f = r.tolerance.fidelity;
-  return {{"search_model", "exact event-driven"},
-          {"monte_carlo_model", f.model},
-          {"max_rel_difference", f.max_rel_difference},
-          {"exact_runs", search + f.model_runs + f.exact_builds}};
+  const SearchFidelity& s = r.chosen.fidelity;
+  const char* model = !s.small_signal    ? "exact event-driven"
+                      : s.global_fallback ? "exact event-driven (the small-signal global stage disagreed beyond its bound)"
+                                          : "small-signal global stage, exact local stage and E-series screen";
+  json out{{"search_model", model},
+           {"monte_carlo_model", f.model},
+           {"max_rel_difference", f.max_rel_difference},
+           {"exact_runs", search + f.model_runs + f.exact_builds}};
+  if (s.small_signal) {
+    out["search_rel_difference"] = s.winner_rel_difference;
+    out["search_global_rel_difference"] = s.global_rel_difference;
+    out["search_small_signal_runs"] = s.small_signal_runs;
+  }
+  return out;
 }
 
 // The standstill detector: its timing parts and its stop run (design/standstill.hpp).

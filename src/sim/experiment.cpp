@@ -97,6 +97,8 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
     q.unkicked_edges = Until(q.edges, q.t_end);
     q.edges = Kicked(q.edges, q.kick_s, q.KickShiftS(), q.t_end);
   }
+  q.disc_noise = DiscPhaseNoise::FromEdges(q.kick_s >= 0 ? q.unkicked_edges : q.edges, q.motion,
+                                           encoder.SigCyclesPerMetre(), q.t_begin);
   if (p.id() == ProfileId::kUnlockedStart) {
     q.unlocked_vco_in = kUnlockedAtVdd;
     q.score_from_s = q.t_end / 2;
@@ -247,7 +249,8 @@ std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircui
   dense.adc.sample_rate = Hertz(circuit.adc.sample_rate.value() * q.dense);
   const SmallSignalPllModel model(dense, sig_duty_);
   const PllRunOptions o = RunOptions(circuit, i);
-  SmallSignalRun kicked = model.Run(q.motion, sig_cycles_per_metre_, o, q.kick_s, q.kick_cycles, q.score_from_s);
+  SmallSignalRun kicked =
+      model.Run(q.motion, sig_cycles_per_metre_, o, q.kick_s, q.kick_cycles, q.score_from_s, &q.disc_noise);
   if (kicked.pll.status != SimulationStatus::kReachedEnd) return std::nullopt;
   Run out{Decimated(kicked.pll, q.dense), {}, {}, {}};
   out.score = Score(out.pll, i);
@@ -255,7 +258,7 @@ std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircui
   m.rmse_m_s = std::sqrt(m.rmse_m_s * m.rmse_m_s + kicked.ripple_mean_square);
   out.score.small_signal = true;
   if (q.kick_s >= 0) {
-    SmallSignalRun plain = model.Run(q.motion, sig_cycles_per_metre_, o, -1.0, 0.0, q.score_from_s);
+    SmallSignalRun plain = model.Run(q.motion, sig_cycles_per_metre_, o, -1.0, 0.0, q.score_from_s, &q.disc_noise);
     if (plain.pll.status != SimulationStatus::kReachedEnd) return std::nullopt;
     out.plain_dense = std::move(plain.pll);
     out.score.ringing = KickRinging(kicked.pll, out.plain_dense, i);

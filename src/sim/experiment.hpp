@@ -13,6 +13,7 @@
 #include "sim/motor_response.hpp"
 #include "sim/pll_simulator.hpp"
 #include "sim/profile.hpp"
+#include "sim/small_signal_pll_model.hpp"
 #include "spec/spec.hpp"
 
 namespace tachopll {
@@ -76,6 +77,9 @@ struct PreparedProfile {
   /// SIG's frequency range over the warm-up and the profile (the true speed at the ADC instants
   /// and r(0), times SIG cycles per metre): where the averaged model holds (AveragedPllSimulator).
   double sig_min_hz{0.0}, sig_max_hz{0.0};
+  /// The nominal disc's phase noise on SIG (from the warm-up's rising edges on, unkicked), which
+  /// the small-signal model carries in place of the edges.
+  DiscPhaseNoise disc_noise;
 };
 
 /// Which model runs a profile: the exact event-driven simulator, the averaged model wherever

@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/FFT>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "sim/averaged_pll_simulator.hpp"
@@ -60,16 +62,78 @@ struct GridPoint {
   double f{0.0};
   Side lin;
   double ripple{0.0};    // PC1: the ripple's RMS (V); PC2: per cycle of pulse (V)
+  double disc_v2{0.0};   // the disc's phase noise at the reading, mean square (V²)
+  double disc_peak{0.0}; // its peak at the comparator (cycles)
 };
 
+// Bands of the disc's spectrum and the edges it is estimated from.
+constexpr int kDiscBands = 32;
+constexpr size_t kDiscEdges = 4096;
+constexpr size_t kDiscMinEdges = 32;
+
 }  // namespace
+
+DiscPhaseNoise DiscPhaseNoise::FromEdges(const std::vector<EncoderEdge>& edges, const MotorTrajectory& motion,
+                                         double sig_cycles_per_metre, double t_from) {
+  DiscPhaseNoise out;
+  std::vector<double> d;
+  d.reserve(kDiscEdges);
+  for (const EncoderEdge& e : edges) {
+    if (!e.rising || e.t < t_from) continue;
+    d.push_back(motion.Position(Second(e.t)).value() * sig_cycles_per_metre);
+    if (d.size() == kDiscEdges) break;
+  }
+  const size_t n = d.size();
+  if (n < kDiscMinEdges) return out;
+  // d_k = k − θ(t_k), less its line: a constant phase and a speed offset are not noise.
+  double sk = 0, sd = 0, skk = 0, skd = 0;
+  for (size_t k = 0; k < n; ++k) {
+    d[k] = static_cast<double>(k) - d[k];
+    const double kk = static_cast<double>(k);
+    sk += kk;
+    sd += d[k];
+    skk += kk * kk;
+    skd += kk * d[k];
+  }
+  const double nn = static_cast<double>(n);
+  const double slope = (nn * skd - sk * sd) / (nn * skk - sk * sk), icpt = (sd - slope * sk) / nn;
+  double var = 0.0, peak = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    d[k] -= icpt + slope * static_cast<double>(k);
+    var += d[k] * d[k];
+    peak = std::max(peak, std::abs(d[k]));
+  }
+  var /= nn;
+  if (!(std::sqrt(var) > 1e-9)) return out;
+  out.peak_factor = peak / std::sqrt(var);
+  // The periodogram: |D_m|²/n² at ν = m/n, doubled for m < n/2 (the negative frequencies), so
+  // that Σ over m = 1 … n/2 is the variance (Parseval).
+  Eigen::FFT<double> fft;
+  std::vector<std::complex<double>> spectrum;
+  fft.fwd(spectrum, d);
+  const double lo = std::log(1.0 / nn), hi = std::log(0.5);
+  std::vector<double> power(kDiscBands, 0.0), moment(kDiscBands, 0.0);
+  for (size_t m = 1; m <= n / 2; ++m) {
+    const double nu = static_cast<double>(m) / nn;
+    const double p = std::norm(spectrum[m]) / (nn * nn) * (2 * m == n ? 1.0 : 2.0);
+    const int b = std::clamp(static_cast<int>((std::log(nu) - lo) / (hi - lo) * kDiscBands), 0, kDiscBands - 1);
+    power[static_cast<size_t>(b)] += p;
+    moment[static_cast<size_t>(b)] += p * nu;
+  }
+  for (int b = 0; b < kDiscBands; ++b) {
+    if (!(power[static_cast<size_t>(b)] > 0)) continue;
+    out.nu.push_back(moment[static_cast<size_t>(b)] / power[static_cast<size_t>(b)]);
+    out.power.push_back(power[static_cast<size_t>(b)]);
+  }
+  return out;
+}
 
 SmallSignalPllModel::SmallSignalPllModel(const PllCircuit& circuit, double sig_duty)
     : c_(circuit), duty_(std::clamp(sig_duty, 0.01, 0.99)) {}
 
 SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double sig_cycles_per_metre,
                                         const PllRunOptions& o, double kick_s, double kick_cycles,
-                                        double score_from_s) const {
+                                        double score_from_s, const DiscPhaseNoise* disc) const {
   SmallSignalRun out;
   PllRunResult& r = out.pll;
   const double fs = c_.adc.sample_rate.value(), t_end = o.t_end.value();
@@ -189,6 +253,24 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
     constexpr double kPulse = 1e-3;
     g.ripple = pc1 ? ComparatorRippleRms(c_, duty_, vg, vg, lag, g.f)
                    : ComparatorRippleRms(c_, duty_, vg, vg, kPulse, g.f) / kPulse;
+    if (disc && !disc->empty()) {
+      // The disc's phase d enters as SIG's frequency does, as d': its response X = jω(jωI − A)⁻¹B
+      // per cycle of d, the reading y·X and the comparator's phase X_0.
+      using CMat = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates, kMaxStates>;
+      using CVec = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, kMaxStates, 1>;
+      double phase2 = 0.0;
+      for (size_t b = 0; b < disc->nu.size(); ++b) {
+        const double w = kTwoPi * disc->nu[b] * g.f;
+        const std::complex<double> jw(0.0, w);
+        CMat mj = -g.lin.a.cast<std::complex<double>>();
+        mj.diagonal().array() += jw;
+        const CVec x = jw * mj.partialPivLu().solve(g.lin.b.cast<std::complex<double>>());
+        const std::complex<double> y = (g.lin.y.cast<std::complex<double>>() * x)(0, 0);
+        g.disc_v2 += disc->power[b] * std::norm(y);
+        phase2 += disc->power[b] * std::norm(x(0));
+      }
+      g.disc_peak = disc->peak_factor * std::sqrt(phase2);
+    }
     return g;
   };
   const auto step = [&](Side& g, bool dense) -> const Step& {
@@ -242,8 +324,9 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
         r.max_phase_error_cycles = 1.0;
         if (r.first_slip_s < 0) r.first_slip_s = t;
       } else {
-        r.max_phase_error_cycles = std::max(r.max_phase_error_cycles, std::min(dev, 1.0));
-        const int slips = std::min(static_cast<int>(std::floor(dev)), kRunawaySlips);
+        const double worst = dev + (g ? g->disc_peak : 0.0);
+        r.max_phase_error_cycles = std::max(r.max_phase_error_cycles, std::min(worst, 1.0));
+        const int slips = std::min(static_cast<int>(std::floor(worst)), kRunawaySlips);
         if (slips > r.cycle_slips) {
           r.cycle_slips = slips;
           if (r.first_slip_s < 0) r.first_slip_s = t;
@@ -271,7 +354,7 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       // The ripple in speed: its RMS in volts times the calibration's slope at the reading.
       const double volts = pc1 ? g->ripple : std::abs(phi) * g->ripple;
       const double slope = (c_.calibration.Speed(s.adc_in + lsb) - c_.calibration.Speed(s.adc_in - lsb)) / (2 * lsb);
-      ripple_sum += volts * volts * slope * slope;
+      ripple_sum += (volts * volts + g->disc_v2) * slope * slope;
       ++ripple_count;
     }
     r.samples.push_back(s);

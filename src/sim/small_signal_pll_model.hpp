@@ -2,11 +2,31 @@
 
 #include <vector>
 
+#include "sim/encoder.hpp"
 #include "sim/motor_response.hpp"
 #include "sim/pll_circuit.hpp"
 #include "sim/pll_simulator.hpp"
 
 namespace tachopll {
+
+/// The disc's phase noise as SIG's rising edges carry it: their phase less the ideal disc's
+/// (hole-position errors, edge jitter, the front end's uneven pulses), as a spectrum per SIG
+/// cycle. The model has no edges; it carries the disc through this spectrum (SmallSignalPllModel).
+struct DiscPhaseNoise {
+  /// Bands of the spectrum: ν (cycles of the pattern per SIG cycle, in (0, ½]) and the power of the
+  /// deviation there (cycles²; Σ power = its variance).
+  std::vector<double> nu, power;
+  /// The largest |deviation| over its RMS (the peak a run meets, in units of the RMS).
+  double peak_factor{0.0};
+
+  /// From up to 4096 consecutive rising edges of `edges` from `t_from` on: d_k = k − θ(t_k),
+  /// θ = position·sig_cycles_per_metre, less its least-squares line in k; its periodogram summed
+  /// into 32 log-spaced bands of ν. Empty (no noise) with fewer than 32 rising edges or a
+  /// deviation below 1e-9 cycles RMS.
+  static DiscPhaseNoise FromEdges(const std::vector<EncoderEdge>& edges, const MotorTrajectory& motion,
+                                  double sig_cycles_per_metre, double t_from);
+  bool empty() const { return nu.empty(); }
+};
 
 /// One run of the small-signal model: its samples (as PllSimulator's, at the same instants) and
 /// the comparator ripple it leaves out of them.
@@ -65,9 +85,13 @@ class SmallSignalPllModel {
   /// frequency at t is motion.Speed(t)·sig_cycles_per_metre. A kick of `kick_cycles` at `kick_s`
   /// (< 0: none). The ripple's mean square counts the instants from score_from_s on that are
   /// multiples of sparse_stride (the ADC's). Fails (status kFailed) for an unlocked start, no
-  /// instant, or more than 5 post-filter sections.
+  /// instant, or more than 5 post-filter sections. With `disc`, the disc's phase noise reaches
+  /// the reading through the loop at each grid point, jω·H(jω) at ω = 2πν·f_g per band (its
+  /// variance joins the ripple's), and the comparator's phase, whose peak (peak_factor × its
+  /// RMS at the grid point) adds to the phase error the run counts.
   SmallSignalRun Run(const MotorTrajectory& motion, double sig_cycles_per_metre, const PllRunOptions& options,
-                     double kick_s, double kick_cycles, double score_from_s) const;
+                     double kick_s, double kick_cycles, double score_from_s,
+                     const DiscPhaseNoise* disc = nullptr) const;
 
  private:
   PllCircuit c_;

@@ -154,9 +154,12 @@ TEST_CASE("Monte Carlo: a kick the model cannot predict runs exactly on every bu
   // The two-channel kit: its phase kick's damping swings between about 0.3 and 1 (no second
   // swing) from build to build and disc to disc, so the whole margin disagreed by about 0.4 and
   // every build used to run exactly. Its other figures the model predicts within 0.01.
+  // The design of the exact search (stop 27's parts): the default search's (stop 28) has another
+  // loop, whose kick the model predicts, so it no longer exercises the kick-only path.
   const Spec spec = LoadSpecFile(test::SourcePath("designs/quadrature-2wd.json"));
   DesignOptions o;
   o.validate = false;
+  o.search_fidelity = RunFidelity::kExact;
   const DesignResult r = RunDesign(spec, "quadrature-2wd.json", ChipLibrary::Builtin(), o);
   REQUIRE(r.feasible);
   const Spec& s = r.check.spec;

@@ -102,6 +102,7 @@ TEST_CASE("The search with its global stage on the small-signal model designs th
   const Spec spec = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
   DesignOptions exact, small;
   exact.validate = small.validate = false;
+  exact.search_fidelity = RunFidelity::kExact;
   small.search_fidelity = RunFidelity::kSmallSignal;
   const DesignResult e = RunDesign(spec, "geared", ChipLibrary::Builtin(), exact);
   const DesignResult s = RunDesign(spec, "geared", ChipLibrary::Builtin(), small);
