@@ -1,5 +1,6 @@
-// Fidelity benchmark: the averaged model (sim/averaged_pll_simulator.hpp) against the exact
-// event-driven simulator on every design profile of each sample's checked-in design
+// Fidelity benchmark: the averaged model (sim/averaged_pll_simulator.hpp), section 1, and the
+// small-signal model (sim/small_signal_pll_model.hpp), section 2, against the exact event-driven
+// simulator on every design profile of each sample's checked-in design
 // (reports/NAME/design.json): each profile's RMSE on both, their relative difference, and the
 // wall time of each run and its ratio. Profiles where the averaged model does not hold for the
 // design (SIG's lowest frequency < 10 f_u) are listed as exact-only. Run by scripts/bench.
@@ -108,7 +109,8 @@ int main(int argc, char** argv) {
   fmt::print("\nworst relative RMSE difference of the small-signal model: {:.1f} %\n", 100 * worst_ss);
 
   // 3. The search with its global stage on the small-signal model (DesignOptions::search_fidelity
-  // = kSmallSignal) against the exact search (the default), no validation, one run each.
+  // = kSmallSignal, the design's default) against the exact search (the reference), no
+  // validation, one run each.
   fmt::print("\n3. Search: global stage on the small-signal model vs the exact search (no validation, 2 threads)\n\n");
   fmt::print("{:<20} {:>9} {:>9} {:>11} {:>11} {:>8} {:>10} {:>10} {:>6} {}\n", "sample", "t exact", "t small",
              "cost exact", "cost small", "change", "exact runs", "small runs", "parts", "fallbacks (rel. difference)");

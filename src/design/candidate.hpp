@@ -35,6 +35,8 @@ struct SearchFidelity {
   double global_rel_difference{0.0};
   /// That disagreement passed kSmallSignalGlobalBound: the global stage was rerun exactly.
   bool global_fallback{false};
+  /// Its cost on both models was over kSmallSignalHopeless × an earlier topology's best.
+  bool hopeless{false};
 };
 
 /// One topology's best design and how it scored.

@@ -47,8 +47,17 @@ SearchOutcome OptimiseTopologies(const DesignContext& c, const std::vector<Topol
                            options.search_fidelity};
   std::vector<Candidate> found(topologies.size());
   std::vector<std::vector<Alternative>> pools(topologies.size());
-  for (size_t k = 0; k < topologies.size(); ++k) {
-    found[k] = OptimiseTopology(c, topologies[k], budget, pools[k], std::max(1, options.threads));
+  // PC2's first: it won on every sample, and a PC1 topology far behind it is then not searched
+  // again exactly where the small-signal model disagrees (kSmallSignalHopeless). The candidates
+  // keep the topologies' order.
+  std::vector<size_t> order(topologies.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_partition(order.begin(), order.end(),
+                        [&](size_t k) { return ComparatorOf(topologies[k]) == PhaseComparator::kPc2; });
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k : order) {
+    found[k] = OptimiseTopology(c, topologies[k], budget, pools[k], std::max(1, options.threads), best);
+    if (std::isfinite(found[k].cost)) best = std::min(best, found[k].cost);
   }
   SearchOutcome out;
   for (size_t i = 0; i < topologies.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <exception>
 #include <limits>
 #include <nlopt.hpp>
@@ -105,7 +106,7 @@ MinimizationSummary Minimize(const Objective& objective, std::vector<double> x0,
   Context ctx;
   ctx.objective = &objective;
   MinimizationSummary s;
-  s.initial_cost = objective(x0);
+  s.initial_cost = std::isnan(options.x0_cost) ? objective(x0) : options.x0_cost;
   ctx.best = s.initial_cost;
   ctx.best_x = x0;
   std::vector<std::string> messages;

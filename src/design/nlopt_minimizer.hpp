@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -18,6 +20,9 @@ struct MinimizerOptions {
   /// minimisations run in parallel threads with deterministic algorithms (DIRECT, BOBYQA), which
   /// draw no random numbers: the shared generator must not be touched from two threads.
   bool seed_each_stage{true};
+  /// The objective at x0 when the caller has it already (NaN: evaluate it). It counts as one of
+  /// the evaluations either way.
+  double x0_cost{std::numeric_limits<double>::quiet_NaN()};
 };
 
 enum class TerminationType {

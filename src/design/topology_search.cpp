@@ -147,7 +147,7 @@ NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vecto
 }
 
 Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudget& budget,
-                           std::vector<Alternative>& pool, int threads) {
+                           std::vector<Alternative>& pool, int threads, double best_so_far) {
   const SearchBox box = SearchSpace(c, t);
   Candidate cand;
   cand.topology = t;
@@ -187,30 +187,34 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     const Objective exact_objective = [&](const std::vector<double>& x) {
       return DesignCost(c, FromParameters(c, t, x), nullptr, RunFidelity::kExact, &search_runs, threads);
     };
-    MinimizationSummary l = Minimize(exact_objective, g.x, box.lower, box.upper, local);
-    fid.global_rel_difference = std::abs(l.initial_cost - g.final_cost) / std::max(l.initial_cost, 1e-12);
+    // The exact cost at the global optimum first: where the models disagree there beyond the bound
+    // the exact search runs from the start, as without the model (the same result, bit for bit).
+    const double exact_at_optimum = exact_objective(g.x);
+    fid.global_rel_difference = std::abs(exact_at_optimum - g.final_cost) / std::max(exact_at_optimum, 1e-12);
     search_runs.exact += surrogate_runs.exact;
-    if (fid.global_rel_difference > kSmallSignalGlobalBound) {
-      // The exact search, and the better of its optimum and the local stage's already run: the
-      // result is never worse than the exact search's.
+    // A cost that is not a number (a run that failed) on either model falls back too; a topology
+    // far behind an earlier one on both models does not.
+    const bool disagree = !std::isfinite(exact_at_optimum) || !std::isfinite(g.final_cost) ||
+                          !(fid.global_rel_difference <= kSmallSignalGlobalBound);
+    fid.hopeless = std::min(exact_at_optimum, g.final_cost) > kSmallSignalHopeless * best_so_far;
+    if (disagree && !fid.hopeless) {
       fid.global_fallback = true;
       cand.summary = Minimize(exact_objective, box.x0, box.lower, box.upper, mo);
-      const bool kept_local = l.final_cost < cand.summary.final_cost;
-      if (kept_local) {
-        cand.summary.final_cost = l.final_cost;
-        cand.summary.x = l.x;
-        cand.summary.termination = l.termination;
-      }
-      cand.summary.evaluations += l.evaluations;
+      cand.summary.evaluations += 1;
       cand.summary.message = fmt::format(
           "the small-signal global stage disagreed with the exact cost by {:.0f} % at its optimum (bound {:.0f} %): "
-          "exact search, {}; {} exact from the small-signal optimum{}",
-          100 * fid.global_rel_difference, 100 * kSmallSignalGlobalBound, cand.summary.message, l.message,
-          kept_local ? " (kept: lower)" : "");
+          "exact search, {}",
+          100 * fid.global_rel_difference, 100 * kSmallSignalGlobalBound, cand.summary.message);
     } else {
-      cand.summary = l;
-      cand.summary.message = fmt::format("{} on the small-signal model, {} small-signal evaluations; {} exact", g.message,
-                                         g.evaluations, l.message);
+      local.x0_cost = exact_at_optimum;  // already scored: BOBYQA starts there
+      cand.summary = Minimize(exact_objective, g.x, box.lower, box.upper, local);
+      cand.summary.message = fmt::format(
+          "{} on the small-signal model ({} evaluations{}); then exactly: {}", g.message, g.evaluations,
+          disagree ? fmt::format(", {:.0f} % from the exact cost at its optimum, not searched again: over {:g}x the best "
+                                 "earlier topology's cost",
+                                 100 * fid.global_rel_difference, kSmallSignalHopeless)
+                   : "",
+          cand.summary.message);
     }
   } else {
     cand.summary = Minimize(objective, box.x0, box.lower, box.upper, mo);

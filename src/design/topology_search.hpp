@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "design/candidate.hpp"
@@ -22,6 +23,10 @@ struct SearchBudget {
 /// The largest relative disagreement |exact − small-signal|/exact of the costs at the global
 /// stage's optimum (RunFidelity::kSmallSignal) before the global stage is rerun exactly.
 inline constexpr double kSmallSignalGlobalBound = 0.25;
+/// A topology whose cost at the global optimum is this many times the best earlier topology's on
+/// both models is not searched again exactly when they disagree (it cannot plausibly win: PC1 at
+/// a fast encoder, ~10⁴× the PC2 design on the samples).
+inline constexpr double kSmallSignalHopeless = 10.0;
 /// E-series sets re-scored on the exact simulator after the averaged screen, per topology.
 inline constexpr int kSearchFinalists = 8;
 /// The largest relative disagreement of the two models on a finalist's cost before the whole
@@ -51,8 +56,10 @@ NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vecto
 /// candidate's runs side by side on `threads` threads (DesignCost), then the joint E-series
 /// neighbourhood of the optimum, its sets on `threads` threads; the best snapped set wins. Every scored set is appended to
 /// `pool` with its cost (the alternatives come from it).
+/// `best_so_far`: the lowest cost of the topologies searched before this one (kSmallSignalHopeless).
 Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudget& budget,
-                           std::vector<Alternative>& pool, int threads);
+                           std::vector<Alternative>& pool, int threads,
+                           double best_so_far = std::numeric_limits<double>::infinity());
 
 /// A given design scored as a candidate (the datasheet-procedure design).
 Candidate ScoreDesign(const DesignContext& c, const CircuitDesign& d, Topology t);

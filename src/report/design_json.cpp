@@ -203,7 +203,8 @@ json FidelityJson(const DesignResult& r) {
   for (const Candidate& c : r.candidates) search += c.summary.evaluations;
   const MonteCarloFidelity& f = r.tolerance.fidelity;
   const SearchFidelity& s = r.chosen.fidelity;
-  const char* model = !s.small_signal    ? "exact event-driven"
+  const char* model = s.averaged          ? "averaged where it holds and pays, finalists exact"
+                      : !s.small_signal    ? "exact event-driven"
                       : s.global_fallback ? "exact event-driven (the small-signal global stage disagreed beyond its bound)"
                                           : "small-signal global stage, exact local stage and E-series screen";
   json out{{"search_model", model},

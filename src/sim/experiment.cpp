@@ -276,7 +276,12 @@ bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
   const double points = 1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span);
   const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
   const double runs = q.kick_s >= 0 ? 2.0 : 1.0;
-  return runs * (samples + kSmallSignalGridPointCost * points) < ExpectedRunWork(q, RunStartS(circuit, i));
+  const double cost = runs * (samples + kSmallSignalGridPointCost * points);
+  // Every prepared edge bounds the run's (and spares its start, a settling-time solve, on a slow
+  // encoder's runs, where the model never pays).
+  const double most = runs * static_cast<double>(q.edges.size() + q.t.size()) + static_cast<double>(q.dense * q.t.size());
+  if (cost >= most) return false;
+  return cost < ExpectedRunWork(q, RunStartS(circuit, i));
 }
 
 ProfileScore Experiment::RunAndScore(const PllCircuit& circuit, size_t i, RunFidelity fidelity) const {

@@ -151,9 +151,10 @@ class Experiment {
   /// Whether the averaged model holds for this circuit on profile i and costs less than the exact
   /// run (its steps and samples against the profile's edges).
   bool AveragedPays(const PllCircuit& circuit, size_t i) const;
-  /// Profile i on the small-signal model (SmallSignalPllModel, a perfect disc), scored as
-  /// RunProfile scores, its RMSE with the comparator ripple the model leaves out of its samples
-  /// added in quadrature; nullopt for an unlocked start or a failed run.
+  /// Profile i on the small-signal model (SmallSignalPllModel; the nominal disc through its
+  /// phase-noise spectrum, PreparedProfile::disc_noise), scored as RunProfile scores, its RMSE
+  /// with the comparator ripple and the disc's noise the model leaves out of its samples added in
+  /// quadrature; nullopt for an unlocked start or a failed run.
   std::optional<Run> RunProfileSmallSignal(const PllCircuit& circuit, size_t i) const;
   /// Whether the small-signal model costs less than the exact run of profile i (its samples and
   /// grid points against the edges from the run's start).

@@ -246,7 +246,7 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       // Switching between the two at the sample instants was tried: where the loop is faster than
       // the samples the side changes within a step, and it disagreed with the exact runs by up to
       // 3× where the mean stays within 40 % (bench/fidelity_bench, section 2).
-      const double gain = vdd / (2 * rr);
+      const double gain = std::sqrt(std::max(vdd - vg, 1e-3) * std::max(vg, 1e-3)) / rr;
       fill(g.lin, -gain, 0.0, 2 * gain, c_.pc2_leakage.value());
     }
     // The ripple at the locked state: PC1's XOR at its lag; PC2's pulse per cycle of width.
@@ -307,7 +307,10 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       }
     }
     if (!kicked && t >= kick_s) {
+      // SIG's phase jumps; the comparator's delayed phase φ_d = 2w − φ does not (the comparator
+      // meets the jump at its next edge), so w moves by half of it.
       x(0) += kick_cycles;
+      x(2) += 0.5 * kick_cycles;
       kicked = true;
     }
     if (instants[j] == dense_index) r.dense_begin = r.samples.size();
@@ -333,8 +336,10 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
         }
       }
       if (pc1 && !runaway) {
-        r.min_phase_margin_rad = std::min(r.min_phase_margin_rad, kTwoPi * std::min(phi, 0.5 - phi));
-        if ((phi <= 0.0 || phi >= 0.5) && r.first_phase_limit_s < 0) r.first_phase_limit_s = t;
+        // The disc's peak phase noise moves the XOR's phase towards its limits too.
+        const double peak = g ? g->disc_peak : 0.0;
+        r.min_phase_margin_rad = std::min(r.min_phase_margin_rad, kTwoPi * std::min(phi - peak, 0.5 - phi - peak));
+        if ((phi - peak <= 0.0 || phi + peak >= 0.5) && r.first_phase_limit_s < 0) r.first_phase_limit_s = t;
       }
     }
     PllSample s = held;
@@ -350,11 +355,15 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       held = s;
     }
     r.adc_in_max = std::max(r.adc_in_max, s.adc_in);
-    if (t >= score_from_s && instants[j] % stride == 0) {
+    if (t >= score_from_s && instants[j] % stride == 0 && !runaway) {
       // The ripple in speed: its RMS in volts times the calibration's slope at the reading.
-      const double volts = pc1 ? g->ripple : std::abs(phi) * g->ripple;
+      // PC2's pulses: their width |φ|, at most a cycle. (Adding the disc's own pulses, the mean
+      // square of φ_d it causes, was tried: the holds at the lowest speed, already above the
+      // exact runs, went to 2-3x them, bench/fidelity_bench section 2.)
+      const double width = std::min(std::abs(phi), 1.0);
+      const double volts2 = pc1 ? g->ripple * g->ripple : width * width * g->ripple * g->ripple;
       const double slope = (c_.calibration.Speed(s.adc_in + lsb) - c_.calibration.Speed(s.adc_in - lsb)) / (2 * lsb);
-      ripple_sum += (volts * volts + g->disc_v2) * slope * slope;
+      ripple_sum += (volts2 + g->disc_v2) * slope * slope;
       ++ripple_count;
     }
     r.samples.push_back(s);

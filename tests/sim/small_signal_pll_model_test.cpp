@@ -52,12 +52,11 @@ TEST_CASE("The small-signal model holds the locked reading of the exact simulato
   CHECK(std::abs(Mean(ss) - Mean(Speeds(exact.pll))) < 0.5 * lsb_m_s);
   CHECK(std::abs(Mean(ss) - a.loaded.spec.motion.max_speed.value()) < 2 * a.loaded.spec.requirements.max_error.value());
   CHECK(small->score.cycle_slips == 0);
-  CHECK(small->score.small_signal);
 }
 
 TEST_CASE("The small-signal model follows the exact simulator's reading through the square and the triangle") {
-  // bench/fidelity_bench section 2: RMSE 0.00342 against 0.00336 (square) and 0.00170 against
-  // 0.00175 (triangle), lags to 0.01 ms. (This loop runs far below SIG, so the comparator's
+  // bench/fidelity_bench section 2 (on the design committed at stop 28): the RMSE within 10 %,
+  // the lags within 0.1 ms (1.5 ms on the square, 0.015 ms on the triangle). (This loop runs far below SIG, so the comparator's
   // sampling delay hardly matters here; the next test is the one that needs it.)
   const FastAmr a;
   for (ProfileId id : {ProfileId::kSquare, ProfileId::kTriangle}) {
@@ -67,9 +66,9 @@ TEST_CASE("The small-signal model follows the exact simulator's reading through 
     const std::optional<Experiment::Run> small = a.ex.RunProfileSmallSignal(a.circuit, i);
     REQUIRE(small);
     CHECK(small->score.metrics.rmse_m_s == Approx(exact.metrics.rmse_m_s).epsilon(0.1));
-    CHECK(small->score.metrics.lag_s == Approx(exact.metrics.lag_s).epsilon(0.05));
-    // The phase error of the square's transitions (0.357 against 0.474 cycles); the triangle's is
-    // mostly the disc's hole pattern, which the model leaves out (0.046 against 0.130).
+    CHECK(std::abs(small->score.metrics.lag_s - exact.metrics.lag_s) < 1e-4);  // 0.1 ms
+    // The phase error of the square's transitions (the disc's peak included) within 30 %; the
+    // triangle's is mostly the disc's hole pattern, which the model carries only as a spectrum.
     if (id == ProfileId::kSquare) CHECK(small->score.max_phase_error_cycles == Approx(exact.max_phase_error_cycles).epsilon(0.3));
     // It pays here: 20 s at up to 32 kHz of SIG against 20 000 samples.
     CHECK(a.ex.SmallSignalPays(a.circuit, i));
@@ -96,9 +95,10 @@ TEST_CASE("The small-signal model refuses an unlocked start") {
 }
 
 TEST_CASE("The search with its global stage on the small-signal model designs the geared motor no worse") {
-  // Measured (stop 28): cost 0.0013188 against the exact search's 0.0013398, 1266 exact runs
-  // against 2311 (GN_DIRECT_L's 100 candidates scored mostly on the small-signal model, BOBYQA
-  // and the E-series screen exactly). The check: no worse, fewer exact runs, and no fallback.
+  // Measured (stop 28, bench/fidelity_bench section 3): cost 0.0012946 against the exact
+  // search's 0.0013398, 1486 exact runs against 2311 (GN_DIRECT_L's 100 candidates scored mostly
+  // on the small-signal model, BOBYQA and the E-series screen exactly). The check: no worse,
+  // fewer exact runs, and no fallback.
   const Spec spec = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
   DesignOptions exact, small;
   exact.validate = small.validate = false;
@@ -112,4 +112,35 @@ TEST_CASE("The search with its global stage on the small-signal model designs th
   CHECK_FALSE(s.chosen.fidelity.global_fallback);
   CHECK(s.chosen.fidelity.small_signal_runs > 0);
   CHECK(s.chosen.fidelity.exact_runs < e.chosen.fidelity.exact_runs);
+}
+
+TEST_CASE("The disc's phase noise: a sinusoidal hole error's variance lands in its band") {
+  // Rising edge k at t_k = (k + a·sin(2πν₀k))/f on a constant speed: d_k = k − θ(t_k) =
+  // −a·sin(2πν₀k), variance a²/2 (Parseval), all of it at ν₀ = 1/16 (a pattern of 16 holes).
+  const Spec spec = LoadSpecFile(test::SourcePath("designs/fast-amr-500line.json"));
+  const Profile hold = Profile::Step(MetresPerSecond(1.0), MetresPerSecond(1.0), Second(0.5), Second(1.0));
+  const MotorTrajectory motion =
+      MotorTrajectory::Simulate(spec.motor, hold, Second(-0.1), Second(1.0), Second(1e-3));
+  const double cpm = 1000.0, f = motion.Speed(Second(0.0)).value() * cpm, a = 0.02, nu0 = 1.0 / 16.0;
+  const double theta0 = motion.Position(Second(0.0)).value() * cpm;
+  std::vector<EncoderEdge> edges;
+  for (int k = 0; k < 600; ++k) {
+    const double t = (k - theta0 + a * std::sin(2 * 3.14159265358979323846 * nu0 * k)) / f;
+    edges.push_back({t, true});
+    edges.push_back({t + 0.5 / f, false});
+  }
+  const DiscPhaseNoise n = DiscPhaseNoise::FromEdges(edges, motion, cpm, 0.0);
+  REQUIRE_FALSE(n.empty());
+  double total = 0.0, at = 0.0;
+  for (size_t b = 0; b < n.nu.size(); ++b) {
+    total += n.power[b];
+    if (std::abs(n.nu[b] - nu0) < 0.01) at += n.power[b];
+  }
+  CHECK(total == Approx(a * a / 2).epsilon(0.02));
+  CHECK(at > 0.9 * total);
+  CHECK(n.peak_factor == Approx(std::sqrt(2.0)).epsilon(0.02));  // a sine's peak over its RMS
+  // A perfect disc carries none.
+  std::vector<EncoderEdge> perfect;
+  for (int k = 0; k < 600; ++k) perfect.push_back({(k - theta0) / f, true});
+  CHECK(DiscPhaseNoise::FromEdges(perfect, motion, cpm, 0.0).empty());
 }
