@@ -32,6 +32,20 @@ double Seconds(F&& f, int repeats) {
   return best;
 }
 
+constexpr const char* kSamples[] = {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line",
+                                    "quadrature-2wd"};
+
+// A sample's committed design (reports/NAME/design.json), its design experiment and circuit.
+struct SampleRuns {
+  LoadedDesign loaded;
+  Experiment ex;
+  PllCircuit circuit;
+  SampleRuns(const std::string& dir, const std::string& name)
+      : loaded(LoadDesignFile(dir + "/reports/" + name + "/design.json", ChipLibrary::Builtin())),
+        ex(loaded.spec, DesignProfiles(loaded.spec, ComputeFrequencyWindow(loaded.spec)), 1),
+        circuit(BuildCircuit(loaded.spec, loaded.design)) {}
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,12 +55,10 @@ int main(int argc, char** argv) {
   fmt::print("{:<20} {:<22} {:>9} {:>8} {:>10} {:>10} {:>7} {:>9} {:>9} {:>7}\n", "sample", "profile", "f_sig_min",
              "f_u", "rmse exact", "averaged", "rel", "t exact", "t avg", "speedup");
   double worst = 0.0;
-  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line",
-                           "quadrature-2wd"}) {
-    const LoadedDesign loaded = LoadDesignFile(dir + "/reports/" + name + "/design.json", ChipLibrary::Builtin());
-    const FrequencyWindow w = ComputeFrequencyWindow(loaded.spec);
-    const Experiment ex(loaded.spec, DesignProfiles(loaded.spec, w), 1);
-    const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+  for (const char* name : kSamples) {
+    const SampleRuns sample(dir, name);
+    const Experiment& ex = sample.ex;
+    const PllCircuit& circuit = sample.circuit;
     for (size_t i = 0; i < ex.size(); ++i) {
       const PreparedProfile& q = ex.at(i);
       const AveragedValidity v = AveragedPllSimulator(circuit, ex.sig_duty()).Validity(q.sig_min_hz, q.sig_max_hz);
@@ -77,12 +89,10 @@ int main(int argc, char** argv) {
   fmt::print("{:<20} {:<22} {:>10} {:>10} {:>7} {:>9} {:>9} {:>9} {:>9} {:>7} {:>5}\n", "sample", "profile",
              "rmse exact", "small-sig", "rel", "lag ex", "lag ss", "t exact", "t ss", "speedup", "pays");
   double worst_ss = 0.0;
-  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line",
-                           "quadrature-2wd"}) {
-    const LoadedDesign loaded = LoadDesignFile(dir + "/reports/" + name + "/design.json", ChipLibrary::Builtin());
-    const FrequencyWindow w = ComputeFrequencyWindow(loaded.spec);
-    const Experiment ex(loaded.spec, DesignProfiles(loaded.spec, w), 1);
-    const PllCircuit circuit = BuildCircuit(loaded.spec, loaded.design);
+  for (const char* name : kSamples) {
+    const SampleRuns sample(dir, name);
+    const Experiment& ex = sample.ex;
+    const PllCircuit& circuit = sample.circuit;
     for (size_t i = 0; i < ex.size(); ++i) {
       const PreparedProfile& q = ex.at(i);
       ProfileScore exact;
@@ -114,8 +124,7 @@ int main(int argc, char** argv) {
   fmt::print("\n3. Search: global stage on the small-signal model vs the exact search (no validation, 2 threads)\n\n");
   fmt::print("{:<20} {:>9} {:>9} {:>11} {:>11} {:>8} {:>10} {:>10} {:>6} {}\n", "sample", "t exact", "t small",
              "cost exact", "cost small", "change", "exact runs", "small runs", "parts", "fallbacks (rel. difference)");
-  for (const char* name : {"pioneer-2dx", "hobby-2wd-20slot", "geared-motor-12ppr", "fast-amr-500line",
-                           "quadrature-2wd"}) {
+  for (const char* name : kSamples) {
     const Spec spec = LoadSpecFile(dir + "/designs/" + name + ".json");
     DesignOptions exact_options, small_options;
     exact_options.validate = small_options.validate = false;

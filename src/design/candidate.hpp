@@ -30,6 +30,7 @@ struct SearchFidelity {
   /// RunFidelity::kSmallSignal: the global stage ran on the small-signal model, the local stage
   /// and the E-series screen exactly.
   bool small_signal{false};
+  bool small_signal_asked{false};     ///< the search was asked for kSmallSignal
   int small_signal_runs{0};           ///< profile runs on the small-signal model
   /// |exact − small-signal|/exact cost at the global stage's optimum.
   double global_rel_difference{0.0};

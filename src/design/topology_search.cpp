@@ -172,6 +172,7 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     // two models disagree at that optimum by more than kSmallSignalGlobalBound, the model did not
     // hold for this design and the whole search is rerun exactly.
     fid.small_signal = true;
+    fid.small_signal_asked = true;
     CostRuns surrogate_runs;
     const Objective surrogate = [&](const std::vector<double>& x) {
       return DesignCost(c, FromParameters(c, t, x), nullptr, RunFidelity::kSmallSignal, &surrogate_runs, threads);

@@ -1,5 +1,7 @@
 #include "report/report_markdown.hpp"
 
+#include "design/topology_search.hpp"
+
 #include "design/method_choice.hpp"
 
 #include "report/method_table_output.hpp"
@@ -107,6 +109,34 @@ std::string CircuitSection(const DesignResult& r) {
                     l.damping_ratio, FormatSi(l.f_c_hz, "Hz"), l.peaking_db, l.ripple_attenuation_db,
                     FormatSi(l.ripple_frequency_hz, "Hz"));
   md += TradeoffText(l) + "\n\n";
+  // Which model the search ran on (issue 12's fidelity; design.json fidelity).
+  const SearchFidelity& f = r.chosen.fidelity;
+  if (f.small_signal && !f.global_fallback) {
+    md += fmt::format(
+        "Search: the optimiser's global stage (DIRECT-L) scored its candidates on the small-signal model wherever "
+        "that costs less than the exact simulator ({} runs), BOBYQA and the E-series sets exactly. The two models "
+        "put the chosen set's objective {:.1f} % apart, and {:.1f} % at the global stage's optimum (above {:.0f} % "
+        "the whole search would have run exactly).{}\n\n",
+        f.small_signal_runs, 100 * f.winner_rel_difference, 100 * f.global_rel_difference,
+        100 * kSmallSignalGlobalBound,
+        f.winner_rel_difference > kSmallSignalGlobalBound
+            ? " The objective charges a phase error over half a cycle steeply, so where a run comes near that "
+              "limit, models that agree on the phase error to a few hundredths of a cycle can be far apart on the "
+              "objective; the parts are chosen on the exact one."
+            : "");
+  } else if (f.global_fallback) {
+    md += fmt::format(
+        "Search: exact. The small-signal model's global optimum scored {:.0f} % away from the exact simulator's "
+        "objective there (bound {:.0f} %), so the whole search ran on the exact simulator.\n\n",
+        100 * f.global_rel_difference, 100 * kSmallSignalGlobalBound);
+  } else if (f.averaged) {
+    md += "Search: on the averaged model where it holds and costs less, the E-series finalists exactly.\n\n";
+  } else if (f.small_signal_asked) {
+    md += "Search: on the exact event-driven simulator throughout (at this encoder's rate the small-signal model "
+          "would cost more than the exact runs).\n\n";
+  } else {
+    md += "Search: on the exact event-driven simulator throughout.\n\n";
+  }
   return md;
 }
 
