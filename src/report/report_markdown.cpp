@@ -120,9 +120,9 @@ std::string CircuitSection(const DesignResult& r) {
         f.small_signal_runs, 100 * f.winner_rel_difference, 100 * f.global_rel_difference,
         100 * kSmallSignalGlobalBound,
         f.winner_rel_difference > kSmallSignalGlobalBound
-            ? " The objective charges a phase error over half a cycle steeply, so where a run comes near that "
-              "limit, models that agree on the phase error to a few hundredths of a cycle can be far apart on the "
-              "objective; the parts are chosen on the exact one."
+            ? " The objective charges a phase error over half a cycle steeply (the margin it keeps: a slip is a "
+              "full cycle), so where a run comes near half a cycle, models that agree on the phase error to a few "
+              "hundredths of a cycle can be far apart on the objective; the parts are chosen on the exact one."
             : "");
   } else if (f.global_fallback) {
     md += fmt::format(
