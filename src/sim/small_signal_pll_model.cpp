@@ -242,10 +242,14 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       const double a = vdd * slope / rr;
       fill(g.lin, -a, -1.0 / rr, 2 * a, vdd * (XorMeanDrive(lag, duty_) - slope * lag) / rr);
     } else {
-      // The mean of the up and down pulses' current per cycle of width, (VDD − V)/R and V/R.
-      // Switching between the two at the sample instants was tried: where the loop is faster than
-      // the samples the side changes within a step, and it disagreed with the exact runs by up to
-      // 3× where the mean stays within 40 % (bench/fidelity_bench, section 2).
+      // The geometric mean of the up and down pulses' current per cycle of width, (VDD − V)/R and
+      // V/R: on a noisy disc the lock shifts until the weaker side's pulses balance the stronger
+      // side's, and the mean slope there lies near √(up·down) (a Gaussian phase noise with up/down
+      // = 4 gives 1.87× the down slope; √4 = 2). The arithmetic mean left the holds at the lowest
+      // speed 60–110 % above the exact runs, this one 25–50 % (bench/fidelity_bench section 2).
+      // Switching between the two slopes at the sample instants was tried: where the loop is
+      // faster than the samples the side changes within a step, and it disagreed with the exact
+      // runs by up to 3×.
       const double gain = std::sqrt(std::max(vdd - vg, 1e-3) * std::max(vg, 1e-3)) / rr;
       fill(g.lin, -gain, 0.0, 2 * gain, c_.pc2_leakage.value());
     }

@@ -48,8 +48,9 @@ struct SmallSignalRun {
 ///   the comparator reads φ_d = 2w − φ, dw/dt = (2/D)(φ − w), a first-order Padé of a delay
 ///     D = 1/(2f) (PC2 acts once per SIG cycle) or 1/(4f) (PC1's XOR at 2f): what makes a loop
 ///     near f_emin ring or fail, which a continuous model alone would miss;
-///   PC2: i = g·φ_d + I_leak with g = VDD/(2R) (the mean of the up and down pulses' slopes
-///     (VDD − V)/R and V/R), R = R_drive + R3 + R4;
+///   PC2: i = g·φ_d + I_leak with g = √((VDD − V̄_g)·V̄_g)/R, the geometric mean of the up and
+///     down pulses' slopes (VDD − V)/R and V/R (the mean slope of a lock that the disc's noise
+///     dithers: the loop settles where the weaker side's pulses balance), R = R_drive + R3 + R4;
 ///   PC1: i = (D(φ_d)·VDD − V_C2)/R, D linearised at the locked lag φ* (XorMeanDrive's slope);
 ///   C2·dV_C2/dt = i,  V̄ = V_C2 + R4·i,  dφ/dt = f_in − f_g − K_g·(V̄ − V̄_g)
 ///     (K_g = df/dV at V̄_g = the VCO law's input for f_g, so the affine VCO is exact at f_g);
