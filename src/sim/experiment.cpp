@@ -13,8 +13,10 @@ namespace {
 
 // An averaged sample's cost in averaged steps (its ripple series), for the choice of model.
 constexpr double kAveragedSampleCost = 5.0;
-// A small-signal grid point's cost (its matrix exponentials) in exact events, for the choice of
-// model.
+// A small-signal grid point's cost (its matrix exponentials and disc bands) in exact events, for
+// the choice of model. An estimate, not timed: ~20 µs a grid point against ~0.1 µs an exact event.
+// bench/fidelity_bench section 2 prints, per run, whether the model paid and both times (on the
+// Pioneer, where it is judged not to pay, it runs at 0.2-0.8x the exact run's speed).
 constexpr double kSmallSignalGridPointCost = 200.0;
 // Input periods before a phase kick from which its runs are sampled densely.
 constexpr double kDenseLeadPeriods = 4.0;
@@ -270,8 +272,8 @@ std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircui
 bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
   const PreparedProfile& q = prepared_.at(i);
   if (!std::isnan(q.unlocked_vco_in)) return false;
-  // A sample costs about an exact event, a grid point (two matrix exponentials) about
-  // kSmallSignalGridPointCost (bench/fidelity_bench); a kick is two runs.
+  // A sample costs about an exact event, a grid point about kSmallSignalGridPointCost; a kick is
+  // two runs.
   const double span = std::log(std::max(q.sig_max_hz, 1e-6) / std::max(q.sig_min_hz, 1e-6));
   const double points = 1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span);
   const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;

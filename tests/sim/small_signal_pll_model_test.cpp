@@ -1,5 +1,6 @@
 // The small-signal model (sim/small_signal_pll_model.hpp) against the exact simulator on the
-// fast AMR's committed design, whose loop (f_u ≈ 570 Hz) runs well below SIG (3.2 … 32 kHz): its
+// fast AMR's committed design, whose loop (f_u ≈ 300 Hz, bench/fidelity_bench section 1) runs
+// well below SIG (1.6 … 15.9 kHz, its 1× front end): its
 // locked state, its dynamics on the paper's profiles, a loop that cannot be stable, and the
 // search that runs its global stage on it.
 #include <catch2/catch.hpp>
@@ -55,9 +56,10 @@ TEST_CASE("The small-signal model holds the locked reading of the exact simulato
 }
 
 TEST_CASE("The small-signal model follows the exact simulator's reading through the square and the triangle") {
-  // bench/fidelity_bench section 2 (on the design committed at stop 28): the RMSE within 10 %,
-  // the lags within 0.1 ms (1.5 ms on the square, 0.015 ms on the triangle). (This loop runs far below SIG, so the comparator's
-  // sampling delay hardly matters here; the next test is the one that needs it.)
+  // bench/fidelity_bench section 2 (on the design committed at stop 28): the RMSE within 10 %
+  // (3.7 % and 5.7 %), the lags within 0.1 ms (1.48 ms on the square, 0.01-0.02 ms on the
+  // triangle). This loop runs far below SIG, so the comparator's sampling delay hardly matters
+  // here; the next test is the one that needs it.
   const FastAmr a;
   for (ProfileId id : {ProfileId::kSquare, ProfileId::kTriangle}) {
     const size_t i = a.Index(id);
@@ -95,8 +97,8 @@ TEST_CASE("The small-signal model refuses an unlocked start") {
 }
 
 TEST_CASE("The search with its global stage on the small-signal model designs the geared motor no worse") {
-  // Measured (stop 28, bench/fidelity_bench section 3): cost 0.0012946 against the exact
-  // search's 0.0013398, 1486 exact runs against 2311 (GN_DIRECT_L's 100 candidates scored mostly
+  // Measured (stop 28, bench/fidelity_bench section 3): cost 0.0013010 against the exact
+  // search's 0.0013398, 1619 exact runs against 2311 (GN_DIRECT_L's 100 candidates scored mostly
   // on the small-signal model, BOBYQA and the E-series screen exactly). The check: no worse,
   // fewer exact runs, and no fallback.
   const Spec spec = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
