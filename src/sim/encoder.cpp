@@ -20,7 +20,11 @@ double DPoly(const std::array<double, 6>& c, double x) {
 // bisection when Newton leaves it; to 1e-13 s).
 double Solve(const std::array<double, 6>& c, double level, double a, double b) {
   double fa = Poly(c, a) - level;
-  double x = 0.5 * (a + b);
+  // The first guess on the chord: a 1 ms piece is nearly linear (the chord's error is of order the
+  // curvature times the piece's length squared), so Newton needs fewer steps than from the midpoint.
+  const double fb = Poly(c, b) - level;
+  double x = fb != fa ? a + (b - a) * (fa / (fa - fb)) : 0.5 * (a + b);
+  if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int i = 0; i < 100; ++i) {
     const double f = Poly(c, x) - level;
     if ((f < 0) == (fa < 0)) {

@@ -13,11 +13,6 @@ namespace {
 
 // An averaged sample's cost in averaged steps (its ripple series), for the choice of model.
 constexpr double kAveragedSampleCost = 5.0;
-// A small-signal grid point's cost (its matrix exponentials and disc bands) in exact events, for
-// the choice of model. An estimate, not timed: ~20 µs a grid point against ~0.1 µs an exact event.
-// bench/fidelity_bench section 2 prints, per run, whether the model paid and both times (on the
-// Pioneer, where it is judged not to pay, it runs at 0.2-0.8x the exact run's speed).
-constexpr double kSmallSignalGridPointCost = 200.0;
 // Input periods before a phase kick from which its runs are sampled densely.
 constexpr double kDenseLeadPeriods = 4.0;
 
@@ -99,12 +94,12 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
     q.unkicked_edges = Until(q.edges, q.t_end);
     q.edges = Kicked(q.edges, q.kick_s, q.KickShiftS(), q.t_end);
   }
-  q.disc_noise = DiscPhaseNoise::FromEdges(q.kick_s >= 0 ? q.unkicked_edges : q.edges, q.motion,
-                                           encoder.SigCyclesPerMetre(), q.t_begin);
   if (p.id() == ProfileId::kUnlockedStart) {
     q.unlocked_vco_in = kUnlockedAtVdd;
     q.score_from_s = q.t_end / 2;
   }
+  q.disc_noise = DiscPhaseNoise::FromEdges(q.kick_s >= 0 ? q.unkicked_edges : q.edges, q.motion,
+                                           encoder.SigCyclesPerMetre(), q.t_begin, q.score_from_s);
   return q;
 }
 
@@ -272,13 +267,13 @@ std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircui
 bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
   const PreparedProfile& q = prepared_.at(i);
   if (!std::isnan(q.unlocked_vco_in)) return false;
-  // A sample costs about an exact event, a grid point about kSmallSignalGridPointCost; a kick is
+  // A sample costs about an exact event, a grid point about kSmallSignalGridPointWork; a kick is
   // two runs.
   const double span = std::log(std::max(q.sig_max_hz, 1e-6) / std::max(q.sig_min_hz, 1e-6));
   const double points = 1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span);
   const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
   const double runs = q.kick_s >= 0 ? 2.0 : 1.0;
-  const double cost = runs * (samples + kSmallSignalGridPointCost * points);
+  const double cost = runs * (samples + kSmallSignalGridPointWork * points);
   // Every prepared edge bounds the run's (and spares its start, a settling-time solve, on a slow
   // encoder's runs, where the model never pays).
   const double most = runs * static_cast<double>(q.edges.size() + q.t.size()) + static_cast<double>(q.dense * q.t.size());

@@ -192,6 +192,13 @@ class Experiment {
   std::vector<PreparedProfile> prepared_;
 };
 
+/// A small-signal grid point's cost (its matrix exponentials and disc bands) in exact events, for
+/// the choice of model (Experiment::SmallSignalPays) and the work budget. An estimate, not timed:
+/// ~20 µs a grid point against ~0.1 µs an exact event. bench/fidelity_bench section 2 prints,
+/// per run, whether the model paid and both times (on the Pioneer, where it is judged not to pay,
+/// it runs at 0.2-0.8x the exact run's speed).
+inline constexpr double kSmallSignalGridPointWork = 200.0;
+
 /// What a run of profile `p` from `start_s` is expected to cost, to hand the largest out first
 /// and to weigh one fidelity's work against another's: the encoder edges from `start_s` on plus
 /// the ADC samples; a phase kick is two runs, sampled `dense` times as often from near the kick.

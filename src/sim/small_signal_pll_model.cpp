@@ -74,12 +74,15 @@ constexpr size_t kDiscMinEdges = 32;
 }  // namespace
 
 DiscPhaseNoise DiscPhaseNoise::FromEdges(const std::vector<EncoderEdge>& edges, const MotorTrajectory& motion,
-                                         double sig_cycles_per_metre, double t_from) {
+                                         double sig_cycles_per_metre, double t_from, double t_reference) {
   DiscPhaseNoise out;
   std::vector<double> d;
   d.reserve(kDiscEdges);
+  // The window starts at the reference edge (the first rising edge at or after t_reference), so
+  // that its deviation is read on the window's own line, not extrapolated from it.
+  const double start = std::max(t_from, t_reference);
   for (const EncoderEdge& e : edges) {
-    if (!e.rising || e.t < t_from) continue;
+    if (!e.rising || e.t < start) continue;
     d.push_back(motion.Position(Second(e.t)).value() * sig_cycles_per_metre);
     if (d.size() == kDiscEdges) break;
   }
@@ -106,6 +109,7 @@ DiscPhaseNoise DiscPhaseNoise::FromEdges(const std::vector<EncoderEdge>& edges, 
   var /= nn;
   if (!(std::sqrt(var) > 1e-9)) return out;
   out.peak_factor = peak / std::sqrt(var);
+  out.reference_factor = std::abs(d[0]) / std::sqrt(var);
   // The periodogram: |D_m|²/n² at ν = m/n, doubled for m < n/2 (the negative frequencies), so
   // that Σ over m = 1 … n/2 is the variance (Parseval).
   Eigen::FFT<double> fft;
@@ -273,7 +277,9 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
         g.disc_v2 += disc->power[b] * std::norm(y);
         phase2 += disc->power[b] * std::norm(x(0));
       }
-      g.disc_peak = disc->peak_factor * std::sqrt(phase2);
+      // The exact run measures the phase error from its first counted edge's phase, offset by
+      // that edge's own deviation (DiscPhaseNoise::reference_factor).
+      g.disc_peak = (disc->peak_factor + disc->reference_factor) * std::sqrt(phase2);
     }
     return g;
   };

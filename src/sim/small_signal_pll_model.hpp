@@ -18,13 +18,20 @@ struct DiscPhaseNoise {
   std::vector<double> nu, power;
   /// The largest |deviation| over its RMS (the peak a run meets, in units of the RMS).
   double peak_factor{0.0};
+  /// |deviation| of the first rising edge at or after `t_reference` over the RMS: the exact
+  /// simulator measures the phase error from that edge's phase (PllSimulator's slip count), so
+  /// its offset joins every later edge's: the phase error's disc part is at most
+  /// (peak_factor + reference_factor) × its RMS, and about that on a disc whose deviations reach
+  /// both signs (the model takes the bound).
+  double reference_factor{0.0};
 
-  /// From up to 4096 consecutive rising edges of `edges` from `t_from` on: d_k = k − θ(t_k),
-  /// θ = position·sig_cycles_per_metre, less its least-squares line in k; its periodogram summed
-  /// into 32 log-spaced bands of ν. Empty (no noise) with fewer than 32 rising edges or a
-  /// deviation below 1e-9 cycles RMS.
+  /// From up to 4096 consecutive rising edges of `edges` from the first at or after
+  /// max(t_from, t_reference) on (t_reference: where the slip count starts, the reference edge):
+  /// d_k = k − θ(t_k), θ = position·sig_cycles_per_metre, less its least-squares line in k; its
+  /// periodogram summed into 32 log-spaced bands of ν. Empty (no noise) with fewer than 32 rising
+  /// edges or a deviation below 1e-9 cycles RMS.
   static DiscPhaseNoise FromEdges(const std::vector<EncoderEdge>& edges, const MotorTrajectory& motion,
-                                  double sig_cycles_per_metre, double t_from);
+                                  double sig_cycles_per_metre, double t_from, double t_reference);
   bool empty() const { return nu.empty(); }
 };
 

@@ -4,12 +4,17 @@
 // locked state, its dynamics on the paper's profiles, a loop that cannot be stable, and the
 // search that runs its global stage on it.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <numeric>
 
 #include "design/design_file.hpp"
 #include "design/designer.hpp"
+#include "design/nlopt_minimizer.hpp"
+#include "design/topology.hpp"
+#include "design/topology_search.hpp"
+#include "report/report_markdown.hpp"
 #include "sim/experiment.hpp"
 #include "sim/small_signal_pll_model.hpp"
 #include "test_support.hpp"
@@ -116,7 +121,66 @@ TEST_CASE("The search with its global stage on the small-signal model designs th
   CHECK(s.chosen.fidelity.exact_runs < e.chosen.fidelity.exact_runs);
 }
 
-TEST_CASE("The disc's phase noise: a sinusoidal hole error's variance lands in its band") {
+TEST_CASE("A topology far behind the best so far is not searched past the global stage, and the winner is the same") {
+  // The hobby kit's PC1 loops cost about 100x its PC2 design (reports/hobby-2wd-20slot: 0.31 and
+  // 0.38 against 0.0031). On the exact search they take DIRECT-L's and BOBYQA's evaluations and a
+  // 32-set E-series screen each; on the default search they stop after the global stage (the
+  // paper's PC1 + RC, over 100x, after kHopelessProbe evaluations: none within 100x), are scored
+  // on the set nearest the global optimum, and the chosen design is the exact search's, to the bit.
+  const Spec spec = LoadSpecFile(test::SourcePath("designs/hobby-2wd-20slot.json"));
+  DesignOptions exact, small;
+  exact.validate = small.validate = false;
+  exact.search_fidelity = RunFidelity::kExact;
+  const DesignResult e = RunDesign(spec, "hobby", ChipLibrary::Builtin(), exact);
+  const DesignResult s = RunDesign(spec, "hobby", ChipLibrary::Builtin(), small);
+  REQUIRE(s.chosen.topology == Topology::kPc2LagLeadPost);
+  CHECK(s.chosen.cost == e.chosen.cost);
+  CHECK(s.chosen.snapped.SameParts(e.chosen.snapped, spec));
+  CHECK_FALSE(s.chosen.fidelity.hopeless);
+  REQUIRE(s.candidates.size() == e.candidates.size());
+  int cut = 0;
+  for (size_t k = 0; k < s.candidates.size(); ++k) {
+    const Candidate& c = s.candidates[k];
+    REQUIRE(c.topology == e.candidates[k].topology);
+    if (ComparatorOf(c.topology) == PhaseComparator::kPc2) continue;
+    ++cut;
+    CHECK(c.fidelity.hopeless);
+    CHECK(c.cost > kSmallSignalHopeless * s.chosen.cost);
+    CHECK(c.summary.evaluations == 1);  // exact: the global optimum's alone
+    CHECK(c.fidelity.exact_runs < e.candidates[k].fidelity.exact_runs);
+    CHECK_THAT(c.summary.message, Catch::Contains("not searched past the global stage"));
+    if (c.topology == Topology::kPc1Rc) {
+      CHECK(c.summary.termination == TerminationType::kGaveUp);
+      CHECK_THAT(c.summary.message, Catch::Contains(fmt::format("stopped early after {} evaluations", kHopelessProbe)));
+    }
+  }
+  CHECK(cut == 2);
+}
+
+TEST_CASE("A front end far behind the one searched before it is not searched past the global stage") {
+  // The Pioneer with 1772 holes (bench/design_bench's 4.9 kHz sweep point: f_emax 4878 Hz; its
+  // cap on the motor's bandwidth, f_emin/5 = 122 Hz, leaves the Pioneer's 1 Hz). Its 2x front
+  // end's best costs over 200x the 1x design's (0.76 against 0.0033 on the full search, stop 28);
+  // it is left after its global stage.
+  Spec spec = LoadSpecFile(test::SourcePath("designs/pioneer-2dx.json"));
+  spec.encoder.holes = 1772;
+  DesignOptions o;
+  o.validate = false;
+  const DesignResult r = RunDesign(spec, "sweep", ChipLibrary::Builtin(), o);
+  REQUIRE(r.front_ends.size() == 2);
+  const FrontEndOption& one = r.front_ends[0];
+  const FrontEndOption& two = r.front_ends[1];
+  REQUIRE(one.front_end == FrontEnd::k1x);
+  CHECK(one.chosen);
+  CHECK_FALSE(one.cut_short);
+  CHECK(two.cut_short);
+  CHECK(two.cost > kSmallSignalHopeless * one.cost);
+  const std::string md = ReportMarkdown(r);
+  CHECK_THAT(md, Catch::Contains("(global stage only)") &&
+                     Catch::Contains("The 2x front end was not searched past the optimiser's global stage"));
+}
+
+TEST_CASE("The disc's phase noise: a sinusoidal hole error's variance lands in its band, its reference edge's offset is kept") {
   // Rising edge k at t_k = (k + a·sin(2πν₀k))/f on a constant speed: d_k = k − θ(t_k) =
   // −a·sin(2πν₀k), variance a²/2 (Parseval), all of it at ν₀ = 1/16 (a pattern of 16 holes).
   const Spec spec = LoadSpecFile(test::SourcePath("designs/fast-amr-500line.json"));
@@ -131,8 +195,16 @@ TEST_CASE("The disc's phase noise: a sinusoidal hole error's variance lands in i
     edges.push_back({t, true});
     edges.push_back({t + 0.5 / f, false});
   }
-  const DiscPhaseNoise n = DiscPhaseNoise::FromEdges(edges, motion, cpm, 0.0);
+  const DiscPhaseNoise n = DiscPhaseNoise::FromEdges(edges, motion, cpm, 0.0, 0.0);
   REQUIRE_FALSE(n.empty());
+  // Counted from rising edge k (edges[2k]), the reference is that edge and the window starts
+  // there: |d_k| = a·|sin(2πk/16)| over the RMS a/√2, 0 at a multiple of 8 and √2 four edges on.
+  size_t k1 = 8;
+  while (edges[2 * k1].t < 0.0) k1 += 8;
+  CHECK(DiscPhaseNoise::FromEdges(edges, motion, cpm, 0.0, edges[2 * k1].t).reference_factor ==
+        Approx(0.0).margin(0.05));  // the fitted line's residual there (0.036)
+  CHECK(DiscPhaseNoise::FromEdges(edges, motion, cpm, 0.0, edges[2 * (k1 + 4)].t).reference_factor ==
+        Approx(std::sqrt(2.0)).epsilon(0.02));
   double total = 0.0, at = 0.0;
   for (size_t b = 0; b < n.nu.size(); ++b) {
     total += n.power[b];
@@ -144,5 +216,5 @@ TEST_CASE("The disc's phase noise: a sinusoidal hole error's variance lands in i
   // A perfect disc carries none.
   std::vector<EncoderEdge> perfect;
   for (int k = 0; k < 600; ++k) perfect.push_back({(k - theta0) / f, true});
-  CHECK(DiscPhaseNoise::FromEdges(perfect, motion, cpm, 0.0).empty());
+  CHECK(DiscPhaseNoise::FromEdges(perfect, motion, cpm, 0.0, 0.0).empty());
 }
