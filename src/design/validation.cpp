@@ -26,13 +26,9 @@ const ProfileScore* FindScore(const std::vector<ProfileScore>& scores, ProfileId
   return it == scores.end() ? nullptr : &*it;
 }
 
-namespace {
-
 bool IsPaperProfile(ProfileId id) {
   return id == ProfileId::kSquare || id == ProfileId::kTriangle || id == ProfileId::kChirp;
 }
-
-}  // namespace
 
 Validation ValidateDesign(const DesignContext& c, const Candidate& chosen, std::uint64_t seed, int threads) {
   const PllCircuit circuit = BuildCircuit(c.spec, chosen.snapped);

@@ -25,6 +25,9 @@ struct Validation {
 /// (the paper's best M-method encoder) at the spec's gearing.
 int FineEncoderHoles(const Spec& spec);
 
+/// The paper's profiles (square, triangle, chirp): the validation runs them with the baselines.
+bool IsPaperProfile(ProfileId id);
+
 /// The checks run on the winner beside the design experiment: the ramp at the acceleration
 /// limits, the mid-range step (for its settling time) and the unlocked start.
 std::vector<Profile> CheckProfiles(const Spec& spec, const FrequencyWindow& window);

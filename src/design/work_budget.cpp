@@ -9,21 +9,24 @@
 #include "design/validation.hpp"
 #include "sim/encoder.hpp"
 #include "sim/experiment.hpp"
+#include "sim/small_signal_pll_model.hpp"
 #include "spec/input_error.hpp"
 #include "window/frequency_window.hpp"
 
 namespace tachopll {
 namespace {
 
-// The runs behind one evaluation of a design beyond the design profiles themselves: the hold with
-// the leakage at both signs and the kick at both threshold ends (each kick runs twice).
-constexpr double kCornerRunsPerEvaluation = 6.0;
 // Snapped neighbourhood sets simulated per topology, the disc sweep's points, the validation's
 // extra runs (checks, paper runs with their baselines, temperature corners) in design-profile
 // equivalents.
-constexpr double kSnapSets = 128.0;
 constexpr double kDiscPoints = 9.0;
 constexpr double kValidationEquivalents = 3.0;
+// The search's exact evaluations after its global stage, per topology: BOBYQA's (13 ... 87 of
+// its 100 on the samples and the sweep, stop 29) and the E-series screen's (up to 64 distinct
+// sets, those that cannot be kept stopped early: 40 ... 50 full evaluations' runs on the
+// samples), in full evaluations.
+constexpr double kLocalEvaluations = 60.0;
+constexpr double kScreenEvaluations = 64.0;
 // The Monte Carlo at its linearised fidelity (monte_carlo.cpp): the model's exact runs (one per
 // dynamic axis, about 20), the 32 check builds, and the re-runs near the limit (taken as 5 % of
 // the builds; a design at the edge of its spec re-runs more, and its estimate is low by that).
@@ -37,86 +40,148 @@ double MonteCarloEquivalents(int builds) {
   return std::min<double>(builds, kModelRuns + kCheckedBuilds + kRerunFraction * builds);
 }
 
-}  // namespace
-
-double WorkEstimate::Seconds(int threads) const {
-  return (runs * kSecondsPerRun + Events() / kEventsPerSecond) / std::max(threads, 1);
+// The loop's settling time constant before the circuit is known: 1/(2π·f_vmax), as a loop that
+// follows the motion roughly must (an estimate, not a bound: a slower loop is capped at the
+// prepared warm-up, which the estimate then undercounts).
+double LoopTau(const Spec& spec) {
+  return 1.0 / (2 * kPi * std::max(ComputeFrequencyWindow(spec).f_vmax.value(), 1e-9));
 }
 
-WorkEstimate EstimateRuns(const Spec& spec, const std::vector<Profile>& profiles) {
-  const double cycles_per_m = EncoderModel::FromSpec(spec, 1).SigCyclesPerMetre();
-  // A run that starts locked starts as late as its circuit allows (WarmupPolicy::CircuitSeconds).
-  // The circuit is not known yet: its loop is taken to settle in 1/(2π·f_vmax), as a loop that
-  // follows the motion roughly must (an estimate, not a bound: a slower loop is capped at the
-  // prepared warm-up, which the estimate then undercounts).
-  const double loop_tau = 1.0 / (2 * kPi * std::max(ComputeFrequencyWindow(spec).f_vmax.value(), 1e-9));
+// One run of profile p from its start, on the exact simulator: the encoder's and the VCO's edges
+// and the ADC's samples. A phase kick is two runs (kicked and not), sampled `dense` times as
+// often from near the kick (Experiment's PreparedProfile::dense, ExpectedRunWork).
+WorkEstimate ExactRun(const Spec& spec, const Profile& p, double cycles_per_m, double loop_tau) {
+  const double duration = p.duration().value();
+  double mean = 0.0;
+  constexpr int kSteps = 400;
+  for (int k = 0; k < kSteps; ++k) mean += p.Speed(Second(duration * (k + 0.5) / kSteps)).value() / kSteps;
+  const double v0 = p.Speed(Second(0.0)).value();
+  const WarmupPolicy policy;
+  const double f0 = v0 * cycles_per_m;
+  // A run that starts locked starts as late as its circuit allows (WarmupPolicy::CircuitSeconds);
+  // the unlocked start keeps its whole warm-up (Experiment::RunStartS).
+  const double warmup = p.id() == ProfileId::kUnlockedStart
+                            ? policy.Seconds(f0)
+                            : std::min(policy.Seconds(f0), std::max(policy.periods / std::max(f0, 1e-3),
+                                                                    WarmupPolicy::kTimeConstants * loop_tau));
+  const double fs = spec.adc.sample_rate.value();
   WorkEstimate w;
-  for (const Profile& p : profiles) {
-    const double duration = p.duration().value();
-    double mean = 0.0;
-    constexpr int kSteps = 400;
-    for (int k = 0; k < kSteps; ++k) mean += p.Speed(Second(duration * (k + 0.5) / kSteps)).value() / kSteps;
-    const double v0 = p.Speed(Second(0.0)).value();
-    const WarmupPolicy policy;
-    const double f0 = v0 * cycles_per_m;
-    // The unlocked start keeps its whole warm-up (Experiment::RunStartS).
-    const double warmup = p.id() == ProfileId::kUnlockedStart
-                              ? policy.Seconds(f0)
-                              : std::min(policy.Seconds(f0), std::max(policy.periods / std::max(f0, 1e-3),
-                                                                      WarmupPolicy::kTimeConstants * loop_tau));
-    // Two edges per cycle from the encoder and two from the VCO.
-    w.edges += 4.0 * cycles_per_m * (mean * duration + v0 * warmup);
-    w.samples += spec.adc.sample_rate.value() * duration;
-    w.runs += 1.0;
+  // Two edges per cycle from the encoder and two from the VCO.
+  w.edges = 4.0 * cycles_per_m * (mean * duration + v0 * warmup);
+  w.samples = fs * duration;
+  w.runs = 1.0;
+  if (p.id() == ProfileId::kPhaseKickMinSpeed) {
+    const int cap = std::max(1, static_cast<int>(4e5 / (fs * std::max(duration, 1e-3))));
+    const double dense = std::clamp(std::ceil(8 * f0 / fs), 1.0, static_cast<double>(cap));
+    w.edges *= 2.0;
+    w.samples *= 2.0 + dense;
+    w.runs = 2.0;
   }
   return w;
 }
 
-namespace {
+// The same run where the search scores it on the small-signal model (RunFidelity::kSmallSignal:
+// where the model costs less, Experiment::SmallSignalPays): its samples and
+// kSmallSignalGridPointWork per grid point, a point per 1/kGridPerE of ln f over SIG's range. The
+// kick (densely read, as costly on the model) and the unlocked start (which it refuses) stay exact.
+WorkEstimate SearchRun(const Spec& spec, const Profile& p, double cycles_per_m, double loop_tau) {
+  const WorkEstimate exact = ExactRun(spec, p, cycles_per_m, loop_tau);
+  if (p.id() == ProfileId::kPhaseKickMinSpeed || p.id() == ProfileId::kUnlockedStart) return exact;
+  const double duration = p.duration().value();
+  double lo = p.Speed(Second(0.0)).value(), hi = lo;
+  constexpr int kSteps = 400;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double v = p.Speed(Second(duration * k / kSteps)).value();
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double span = std::log(std::max(hi, 1e-9) / std::max(lo, 1e-9));
+  WorkEstimate model;
+  model.runs = 1.0;
+  model.samples = spec.adc.sample_rate.value() * duration;
+  model.model = kSmallSignalGridPointWork * (1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span));
+  // SmallSignalPays weighs the model's samples and grid points against SIG's edges (half of the
+  // encoder's and VCO's counted here) and the same samples: the grid points against SIG's edges.
+  return model.model < 0.5 * exact.edges ? model : exact;
+}
 
-// `evaluations` evaluations of a design on the design profiles (with their corner runs).
-WorkEstimate Evaluations(const Spec& spec, double evaluations) {
+// One evaluation of a design (DesignCost, objective.cpp): every design profile, then (PC2) the
+// hold at the lowest speed twice (the 3-state leakage at either sign) and the kick twice (the
+// knee's threshold at either end); on the small-signal model where `search` and it pays.
+WorkEstimate Evaluation(const Spec& spec, bool pc2, bool search) {
   const std::vector<Profile> profiles = DesignProfiles(spec, ComputeFrequencyWindow(spec));
-  const WorkEstimate one = EstimateRuns(spec, profiles);
-  // One evaluation: every design profile, plus the corner runs (each about one profile's work).
-  const double factor = evaluations * (1.0 + kCornerRunsPerEvaluation / std::max<double>(profiles.size(), 1.0));
+  const double cycles_per_m = EncoderModel::FromSpec(spec, 1).SigCyclesPerMetre();
+  const double tau = LoopTau(spec);
   WorkEstimate total;
-  total.runs = one.runs * factor;
-  total.edges = one.edges * factor;
-  total.samples = one.samples * factor;
+  for (const Profile& p : profiles) {
+    const WorkEstimate run = search ? SearchRun(spec, p, cycles_per_m, tau) : ExactRun(spec, p, cycles_per_m, tau);
+    total = total + run;
+    const bool hold = p.id() == ProfileId::kHoldMinSpeed, kick = p.id() == ProfileId::kPhaseKickMinSpeed;
+    if ((hold && pc2) || kick) total = total + run + run;
+  }
   return total;
 }
 
+WorkEstimate Times(WorkEstimate w, double n) {
+  w.runs *= n;
+  w.edges *= n;
+  w.samples *= n;
+  w.model *= n;
+  return w;
+}
+
 }  // namespace
+
+double WorkEstimate::Seconds(int threads) const {
+  return (runs * kSecondsPerRun + (edges + model + kSampleEvents * samples) / kEventsPerSecond) / std::max(threads, 1);
+}
+
+WorkEstimate EstimateRuns(const Spec& spec, const std::vector<Profile>& profiles) {
+  const double cycles_per_m = EncoderModel::FromSpec(spec, 1).SigCyclesPerMetre();
+  const double tau = LoopTau(spec);
+  WorkEstimate w;
+  for (const Profile& p : profiles) w = w + ExactRun(spec, p, cycles_per_m, tau);
+  return w;
+}
 
 WorkEstimate operator+(WorkEstimate a, const WorkEstimate& b) {
   a.runs += b.runs;
   a.edges += b.edges;
   a.samples += b.samples;
+  a.model += b.model;
   return a;
 }
 
 WorkEstimate EstimateDesignWork(const Spec& spec, const DesignOptions& options) {
-  // Every front end the designer tries is searched on its own SIG (FrontEndsOf); the winner is
-  // validated once, counted here at the busiest front end's edge rate.
+  // Every front end the designer tries is searched on its own SIG (FrontEndsOf), each of its
+  // topologies in full: the global stage (on the small-signal model where it pays, the default),
+  // then BOBYQA and the E-series screen exactly. A topology cut short (topology_search.hpp's
+  // kSmallSignalHopeless) is counted in full; a global stage that falls back to the exact search
+  // (kSmallSignalGlobalBound) is not: such a spec runs up to the global stage's evaluations ×
+  // (the exact evaluation's work − the model's) longer. The winner is validated once, counted
+  // here at the busiest front end's edge rate.
   WorkEstimate total;
   Spec busiest = spec;
+  const bool small = options.search_fidelity == RunFidelity::kSmallSignal;
   for (FrontEnd f : FrontEndsOf(spec)) {
     Spec s = spec;
     s.pll.front_end = f;
-    const double topologies = std::max<double>(SelectTopologies(s).size(), 1.0);
-    total = total + Evaluations(s, topologies * (options.global_evaluations + options.local_evaluations + kSnapSets));
+    for (Topology t : SelectTopologies(s)) {
+      const bool pc2 = ComparatorOf(t) == PhaseComparator::kPc2;
+      total = total + Times(Evaluation(s, pc2, small), options.global_evaluations) +
+              Times(Evaluation(s, pc2, false), kLocalEvaluations + kScreenEvaluations);
+    }
     if (Multiplier(f) > Multiplier(busiest.pll.front_end)) busiest = s;
   }
   if (options.validate) {
-    total = total + Evaluations(busiest, kValidationEquivalents + kDiscPoints +
-                                             MonteCarloEquivalents(options.monte_carlo_builds));
+    total = total + Times(Evaluation(busiest, true, false), kValidationEquivalents + kDiscPoints +
+                                                                MonteCarloEquivalents(options.monte_carlo_builds));
   }
   return total;
 }
 
 WorkEstimate EstimateVerifyWork(const Spec& spec, int builds) {
-  return Evaluations(spec, 1.0 + kValidationEquivalents + kDiscPoints + MonteCarloEquivalents(builds));
+  return Times(Evaluation(spec, true, false), 1.0 + kValidationEquivalents + kDiscPoints + MonteCarloEquivalents(builds));
 }
 
 WorkEstimate EstimateBaselineWork(const Spec& spec, const std::vector<Profile>& profiles,

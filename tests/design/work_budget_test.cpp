@@ -4,7 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "sim/encoder.hpp"
+#include "sim/experiment.hpp"
+#include "sim/profile.hpp"
 #include "spec/input_error.hpp"
 #include "test_support.hpp"
 #include "window/frequency_window.hpp"
@@ -23,7 +27,7 @@ TEST_CASE("Work estimate of a constant-speed run, by hand") {
   CHECK(w.runs == 1.0);
   CHECK(w.edges == Approx(4 * f * (10.0 + 30.0 / f)).epsilon(1e-9));
   CHECK(w.samples == Approx(50.0 * 10.0));
-  CHECK(w.Seconds(1) == Approx(kSecondsPerRun + w.Events() / kEventsPerSecond));
+  CHECK(w.Seconds(1) == Approx(kSecondsPerRun + (w.edges + kSampleEvents * w.samples) / kEventsPerSecond));
 }
 
 TEST_CASE("Work estimate of a fast encoder's run counts the loop's own warm-up, by hand") {
@@ -38,6 +42,49 @@ TEST_CASE("Work estimate of a fast encoder's run counts the loop's own warm-up, 
   const Profile hold = Profile::Table("hold", {{0.0, 2.0}, {1.0, 2.0}}, Second(1.0));
   const WorkEstimate w = EstimateRuns(s, {hold});
   CHECK(w.edges == Approx(4 * 2.0 * per_m * (1.0 + 8.0 / (2 * 3.14159265358979 * f_vmax))).epsilon(1e-9));
+}
+
+TEST_CASE("Work estimate of the phase kick counts its two runs and its dense reading, by hand") {
+  // Geared motor (1x): 12 ppr × 30 turns per wheel turn on Ø 90 mm, 1273.2 Hz per m/s; the kick
+  // holds the lowest speed, 0.16 m/s (203.7 Hz), read at 200 Hz. Its runs, kicked and not, are
+  // sampled ceil(8·203.7/200) = 9 times as often from the kick (Experiment's dense): 2 runs of
+  // the plain hold's edges, and (2 + 9) × its samples (ExpectedRunWork's count).
+  const Spec s = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
+  const FrequencyWindow w = ComputeFrequencyWindow(s);
+  const Profile kick = NamedProfile(ProfileId::kPhaseKickMinSpeed, s, w);
+  const Profile hold = Profile::Table("hold", {{0.0, kick.Speed(Second(0.0)).value()},
+                                               {kick.duration().value(), kick.Speed(Second(0.0)).value()}},
+                                      kick.duration());
+  const double f0 = kick.Speed(Second(0.0)).value() * EncoderModel::FromSpec(s, 1).SigCyclesPerMetre();
+  const double fs = s.adc.sample_rate.value();
+  const double dense = std::ceil(8 * f0 / fs);
+  CHECK(f0 == Approx(0.16 * 12 * 30 / (3.14159265358979 * 0.09)));
+  CHECK(dense == 9.0);
+  CHECK(Experiment(s, {kick}, 1).at(0).dense == 9);  // as the experiment prepares it
+  const WorkEstimate k = EstimateRuns(s, {kick}), h = EstimateRuns(s, {hold});
+  CHECK(k.runs == 2.0);
+  CHECK(k.edges == Approx(2.0 * h.edges).epsilon(1e-9));
+  CHECK(k.samples == Approx((2.0 + dense) * h.samples).epsilon(1e-9));
+}
+
+TEST_CASE("The design estimate counts the global stage on the small-signal model where it pays") {
+  // The fast AMR (15.9 kHz): its paper profiles cost the model samples and grid points, not
+  // edges, so the default search is estimated below the exact one's; the Pioneer (105 Hz), where
+  // the model pays on its top-speed hold alone, within 10 %.
+  const Spec amr = LoadSpecFile(test::SourcePath("designs/fast-amr-500line.json"));
+  const Spec pioneer = LoadSpecFile(test::SourcePath("designs/pioneer-2dx.json"));
+  DesignOptions small, exact;
+  exact.search_fidelity = RunFidelity::kExact;
+  CHECK(EstimateDesignWork(amr, small).Events() < 0.8 * EstimateDesignWork(amr, exact).Events());
+  CHECK(EstimateDesignWork(pioneer, small).Events() > 0.9 * EstimateDesignWork(pioneer, exact).Events());
+  // The Pioneer with 1772 holes (4.9 kHz, bench/design_bench's sweep) designs within the budget;
+  // with 21067 holes (58 kHz) it is refused on its edges.
+  Spec mid = pioneer, fast = pioneer;
+  mid.encoder.holes = 1772;
+  fast.encoder.holes = 21067;
+  CHECK_NOTHROW(CheckWorkBudget(mid, EstimateDesignWork(mid, small), 2, "mid.json", "design"));
+  CHECK_THROWS_WITH(CheckWorkBudget(fast, EstimateDesignWork(fast, small), 2, "fast.json", "design"),
+                    Catch::Contains("encoder.holes"));
 }
 
 TEST_CASE("The hang cases are refused before they start, naming what to change") {
