@@ -36,7 +36,8 @@ struct SearchFidelity {
   double global_rel_difference{0.0};
   /// That disagreement passed kSmallSignalGlobalBound: the global stage was rerun exactly.
   bool global_fallback{false};
-  /// Its cost on both models was over kSmallSignalHopeless × an earlier topology's best.
+  /// Its cost at the global optimum on both models was over kSmallSignalHopeless × the best design
+  /// found before it: not searched further (OptimiseTopology).
   bool hopeless{false};
 };
 

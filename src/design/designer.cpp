@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "design/calibration.hpp"
 #include "design/complete_design.hpp"
@@ -10,6 +11,8 @@
 #include "design/selection.hpp"
 #include "design/topology_search.hpp"
 #include "design/verdict.hpp"
+#include "sim/run_size.hpp"
+#include "window/frequency_window.hpp"
 
 namespace tachopll {
 
@@ -42,22 +45,23 @@ struct SearchOutcome {
 // idle: three topologies on two cores, or a 1x front end's two or three beside a 2x front end's
 // one.
 SearchOutcome OptimiseTopologies(const DesignContext& c, const std::vector<Topology>& topologies,
-                                 const DesignOptions& options) {
+                                 const DesignOptions& options, double cost_to_beat) {
   const SearchBudget budget{options.global_evaluations, options.local_evaluations, options.seed,
                            options.search_fidelity};
   std::vector<Candidate> found(topologies.size());
   std::vector<std::vector<Alternative>> pools(topologies.size());
   // PC2's first: it won on every sample, and a PC1 topology far behind it is then not searched
-  // again exactly where the small-signal model disagrees (kSmallSignalHopeless). The candidates
-  // keep the topologies' order.
+  // past its global stage (kSmallSignalHopeless). The candidates keep the topologies' order.
   std::vector<size_t> order(topologies.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_partition(order.begin(), order.end(),
                         [&](size_t k) { return ComparatorOf(topologies[k]) == PhaseComparator::kPc2; });
-  double best = std::numeric_limits<double>::infinity();
+  // The bar a topology is hopeless against: the best design of no violation found so far, here or
+  // on a front end searched before (`cost_to_beat`).
+  double best = cost_to_beat;
   for (size_t k : order) {
     found[k] = OptimiseTopology(c, topologies[k], budget, pools[k], std::max(1, options.threads), best);
-    if (std::isfinite(found[k].cost)) best = std::min(best, found[k].cost);
+    if (std::isfinite(found[k].cost) && found[k].violations.empty()) best = std::min(best, found[k].cost);
   }
   SearchOutcome out;
   for (size_t i = 0; i < topologies.size(); ++i) {
@@ -173,8 +177,26 @@ DesignResult EvaluateDesign(const Spec& spec, const std::string& source, const C
 
 namespace {
 
+// The validation's baselines run the paper's profiles on the spec's encoder and on a 4096-count
+// reference (FineEncoderHoles), at the spec's front end: a run too large for the reference is
+// refused before the search, not after it (a 1 mm wheel: 149 M edges on the square, found 12 s in).
+void CheckBaselineRunSizes(const Spec& spec) {
+  const int fine = FineEncoderHoles(spec);
+  for (const Profile& p : DesignProfiles(spec, ComputeFrequencyWindow(spec))) {
+    if (!IsPaperProfile(p.id())) continue;
+    const RunSize size = EstimateRunSize(spec, p, fine);
+    if (size.encoder_edges > kMaxRunEdges || size.adc_samples > kMaxRunSamples) {
+      throw RunTooLarge(p.name() + " baseline (the validation's M method on a " + std::to_string(fine) +
+                            "-count reference encoder)",
+                        p.duration().value(), fine, size);
+    }
+  }
+}
+
+// `cost_to_beat`: the best cost of a front end searched before (OptimiseTopologies).
 DesignResult RunDesignFor(const Spec& spec, const std::string& source, const ChipLibrary& chips,
-                          const DesignOptions& options) {
+                          const DesignOptions& options,
+                          double cost_to_beat = std::numeric_limits<double>::infinity()) {
   const auto start = std::chrono::steady_clock::now();
   auto t0 = start;
   DesignResult r;
@@ -183,6 +205,7 @@ DesignResult RunDesignFor(const Spec& spec, const std::string& source, const Chi
   r.findings = r.check.verdict.findings;
   r.times.check = Lap(t0);
   if (!r.feasible) return r;
+  CheckBaselineRunSizes(spec);
   const std::vector<Topology> topologies = SelectTopologies(spec);
   if (topologies.empty()) {
     r.findings.push_back(NoTopology());
@@ -200,7 +223,7 @@ DesignResult RunDesignFor(const Spec& spec, const std::string& source, const Chi
                         ParseESeries(spec.parts.capacitor_series).value_or(ESeries::kE12),
                         r.check.trimmed,
                         ConditionsFor(spec, *r.check.chip, r.check.trimmed)};
-  SearchOutcome search = OptimiseTopologies(c, topologies, options);
+  SearchOutcome search = OptimiseTopologies(c, topologies, options, cost_to_beat);
   r.times.optimise = Lap(t0);
   r.hand = HandCandidate(c, topologies);
   r.times.hand = Lap(t0);
@@ -243,6 +266,7 @@ FrontEndOption OptionOf(const DesignResult& r) {
   o.cost = r.feasible ? r.chosen.cost : NAN;
   o.scores = r.chosen.scores;
   o.topology = r.feasible ? ToString(r.chosen.topology) : "";
+  o.cut_short = r.feasible && r.chosen.fidelity.hopeless;
   o.spec = r.check.spec;
   o.design = r.chosen.snapped;
   return o;
@@ -285,11 +309,16 @@ DesignResult RunDesign(const Spec& spec, const std::string& source, const ChipLi
   // left a core idle for most of the search.
   DesignOptions search = options;
   search.validate = false;
+  // A front end's topology far behind the best of the front ends before it on both models is not
+  // searched further (kSmallSignalHopeless): the 2x front end of a fast encoder, hundreds of times
+  // the 1x design's cost, took a third of its search.
   std::vector<DesignResult> found(fronts.size());
+  double cost_to_beat = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < fronts.size(); ++i) {
     Spec s = spec;
     s.pll.front_end = fronts[i];
-    found[i] = RunDesignFor(s, source, chips, search);
+    found[i] = RunDesignFor(s, source, chips, search, cost_to_beat);
+    if (OptionOf(found[i]).feasible) cost_to_beat = std::min(cost_to_beat, found[i].chosen.cost);
   }
   size_t best = 0;
   bool any = false;

@@ -51,6 +51,10 @@ struct FrontEndOption {
   std::vector<ProfileScore> scores;    ///< the chosen design's design-profile scores
   std::string topology;
   bool chosen{false};
+  /// Its best topology was over kSmallSignalHopeless × a front end's searched before on both
+  /// models after the global stage, so it was not searched further (its cost: the global
+  /// optimum's nearest E-series set, not a polished design).
+  bool cut_short{false};
   Spec spec;                           ///< the spec with this front end
   CircuitDesign design;                ///< its chosen parts (when feasible)
 };

@@ -128,11 +128,15 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
   // T method is shown but never recommended: it reads the duty as ½, so its error grows by about
   // 1 % per 1 % of duty error, and a slot sensor's duty moves with the LED, the gap and the
   // temperature; it wins only on a disc whose stated duty is exact.
+  // The PLL is the built front end (the one whose BOM and netlist the design writes, chosen on the
+  // whole objective: holds, kicks and margins too); the other front ends are shown for reference
+  // and stand in only when the built one did not run or lost lock.
   const MethodRow* pll = nullptr;
   const MethodRow* capture = nullptr;
   for (const MethodRow& r : t.rows) {
     if (!r.same_disc || std::isnan(r.score) || r.method == "T-last") continue;
-    if (r.method == "PLL" && r.locked && (pll == nullptr || r.score < pll->score)) pll = &r;
+    const bool better = pll == nullptr || (r.chosen && !pll->chosen) || (r.chosen == pll->chosen && r.score < pll->score);
+    if (r.method == "PLL" && r.locked && better) pll = &r;
     if (r.method != "PLL" && (capture == nullptr || r.score < capture->score)) capture = &r;
   }
   if (pll == nullptr && capture == nullptr) {
@@ -186,6 +190,19 @@ MethodTable BuildMethodTable(const Spec& spec, const std::vector<ScenarioResult>
   if (capture != nullptr && IsCapture(*capture) && fast_edges) {
     t.reason += fmt::format(" The capture would also take {:.3g} k edges/s at the top speed (a DMA capture).",
                             t.edge_rate_hz / 1e3);
+  }
+  // A front end shown beside it that reads these profiles as well or better: why it is not built.
+  const MethodRow* rival = nullptr;
+  for (const MethodRow& r : t.rows) {
+    if (&r == pll || r.method != "PLL" || !r.same_disc || !r.locked || std::isnan(r.score)) continue;
+    if (r.score <= pll->score && (rival == nullptr || r.score < rival->score)) rival = &r;
+  }
+  if (rival != nullptr && pll->chosen) {
+    t.reason += fmt::format(
+        " The {} reads these profiles at {:.3f} %, as well or a little better; the design builds the {} because it "
+        "chose the front end on its whole objective (the holds, the low-speed step and kick, and the margins too: "
+        "\"SIG front end\").",
+        MethodLabel(*rival), 100 * rival->score, t.recommended);
   }
   t.reason += edges_anyway;
   return t;

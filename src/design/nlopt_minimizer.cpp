@@ -17,6 +17,10 @@ struct Context {
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
   std::exception_ptr error;
+  int give_up_after = 0;
+  double give_up_above = std::numeric_limits<double>::infinity();
+  bool gave_up = false;
+  double last = 0.0;
 };
 
 // NLopt 2.7 calls a plain function; anything but forced_stop escaping it is undefined.
@@ -25,15 +29,21 @@ double Trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, v
   try {
     const double f = (*ctx->objective)(x);
     ++ctx->evaluations;
-    if (f < ctx->best) {
+    ctx->last = f;
+    if (f < ctx->best || std::isnan(ctx->best)) {
       ctx->best = f;
       ctx->best_x = x;
     }
-    return f;
   } catch (...) {
     ctx->error = std::current_exception();
     throw nlopt::forced_stop();
   }
+  // Counted with x0 (Minimize's own evaluation), as MinimizationSummary::evaluations is.
+  if (ctx->give_up_after > 0 && ctx->evaluations + 1 >= ctx->give_up_after && !(ctx->best <= ctx->give_up_above)) {
+    ctx->gave_up = true;
+    throw nlopt::forced_stop();
+  }
+  return ctx->last;
 }
 
 TerminationType Classify(nlopt::result r) {
@@ -86,6 +96,12 @@ nlopt::result RunStage(const std::string& algorithm, int max_evaluations, double
   }
 }
 
+std::string GaveUpText(const std::string& algorithm, const MinimizerOptions& options, const Context& ctx) {
+  return fmt::format("{}: stopped early after {} evaluations, its best cost {:.3g} above {:.3g} (it cannot come "
+                     "close to the best found before it)",
+                     algorithm, ctx.evaluations + 1, ctx.best, options.give_up_above);
+}
+
 }  // namespace
 
 void SeedMinimizer(unsigned seed) { nlopt::srand(seed); }
@@ -95,6 +111,7 @@ std::string MinimizationSummary::BriefReport() const {
                   : termination == TerminationType::kStopValue       ? "STOP VALUE"
                   : termination == TerminationType::kMaxEvaluations  ? "MAX EVALUATIONS"
                   : termination == TerminationType::kRoundoffLimited ? "ROUNDOFF LIMITED"
+                  : termination == TerminationType::kGaveUp          ? "STOPPED EARLY"
                                                                      : "FAILURE";
   return fmt::format("{}: cost {:.6g} -> {:.6g} in {} evaluations ({})", t, initial_cost,
                      final_cost, evaluations, message);
@@ -109,22 +126,24 @@ MinimizationSummary Minimize(const Objective& objective, std::vector<double> x0,
   s.initial_cost = std::isnan(options.x0_cost) ? objective(x0) : options.x0_cost;
   ctx.best = s.initial_cost;
   ctx.best_x = x0;
+  ctx.give_up_after = options.give_up_after;
+  ctx.give_up_above = options.give_up_above;
   std::vector<std::string> messages;
   nlopt::result last = nlopt::SUCCESS;
   std::vector<double> x = x0;
   if (!options.global_algorithm.empty()) {
     last = RunStage(options.global_algorithm, options.global_max_evaluations,
                     options.relative_tolerance, options, ctx, x, lower, upper);
-    messages.push_back(fmt::format("{}: {}", options.global_algorithm, ResultText(last)));
+    messages.push_back(ctx.gave_up ? GaveUpText(options.global_algorithm, options, ctx) : fmt::format("{}: {}", options.global_algorithm, ResultText(last)));
     x = ctx.best_x;
   }
-  if (!ctx.error && !options.local_algorithm.empty()) {
+  if (!ctx.error && !ctx.gave_up && !options.local_algorithm.empty()) {
     last = RunStage(options.local_algorithm, options.local_max_evaluations,
                     options.relative_tolerance, options, ctx, x, lower, upper);
-    messages.push_back(fmt::format("{}: {}", options.local_algorithm, ResultText(last)));
+    messages.push_back(ctx.gave_up ? GaveUpText(options.local_algorithm, options, ctx) : fmt::format("{}: {}", options.local_algorithm, ResultText(last)));
   }
   if (ctx.error) std::rethrow_exception(ctx.error);
-  s.termination = Classify(last);
+  s.termination = ctx.gave_up ? TerminationType::kGaveUp : Classify(last);
   s.message = fmt::format("{}", fmt::join(messages, "; "));
   s.final_cost = ctx.best;
   s.x = ctx.best_x;

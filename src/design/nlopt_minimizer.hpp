@@ -23,6 +23,10 @@ struct MinimizerOptions {
   /// The objective at x0 when the caller has it already (NaN: evaluate it). It counts as one of
   /// the evaluations either way.
   double x0_cost{std::numeric_limits<double>::quiet_NaN()};
+  /// Stop a stage once it has made `give_up_after` evaluations (x0's included) with no cost at or
+  /// below `give_up_above` (0: never): a search that cannot reach what another has found already.
+  int give_up_after{0};
+  double give_up_above{std::numeric_limits<double>::infinity()};
 };
 
 enum class TerminationType {
@@ -30,6 +34,7 @@ enum class TerminationType {
   kStopValue,         ///< the objective reached its stop value.
   kMaxEvaluations,    ///< the evaluation budget ran out (the best point is kept).
   kRoundoffLimited,   ///< NLopt could not improve further within round-off (point kept).
+  kGaveUp,            ///< MinimizerOptions::give_up_after reached (the best point is kept).
   kFailure,           ///< NLopt reported an error.
 };
 

@@ -180,6 +180,10 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     MinimizerOptions global = mo, local = mo;
     global.local_algorithm.clear();
     local.global_algorithm.clear();
+    if (std::isfinite(best_so_far)) {
+      global.give_up_after = kHopelessProbe;
+      global.give_up_above = kHopelessProbeFactor * kSmallSignalHopeless * best_so_far;
+    }
     const MinimizationSummary g = Minimize(surrogate, box.x0, box.lower, box.upper, global);
     fid.small_signal_runs = surrogate_runs.small_signal;
     // Where the model paid on no run (a slow encoder: every run was exact) the search was the
@@ -197,8 +201,24 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     // far behind an earlier one on both models does not.
     const bool disagree = !std::isfinite(exact_at_optimum) || !std::isfinite(g.final_cost) ||
                           !(fid.global_rel_difference <= kSmallSignalGlobalBound);
-    fid.hopeless = std::min(exact_at_optimum, g.final_cost) > kSmallSignalHopeless * best_so_far;
-    if (disagree && !fid.hopeless) {
+    // Both over the bar (a cost that is not a number is over no bar: it falls back instead).
+    fid.hopeless = exact_at_optimum > kSmallSignalHopeless * best_so_far &&
+                   g.final_cost > kSmallSignalHopeless * best_so_far;
+    // Where the model paid on no run (a slow encoder) the global stage was the exact one.
+    const char* where = fid.small_signal ? "on the small-signal model" : "on the exact simulator (the small-signal "
+                                                                          "model paid on no run)";
+    if (fid.hopeless) {
+      // Far behind on both models: it cannot plausibly win, so it is not searched further; its
+      // candidate is the global optimum (scored exactly) and the E-series set nearest it.
+      cand.summary = g;
+      cand.summary.initial_cost = exact_at_optimum;
+      cand.summary.final_cost = exact_at_optimum;
+      cand.summary.evaluations = 1;  // exact: the optimum's (the global stage's are in the message)
+      cand.summary.message = fmt::format(
+          "{} {} ({} evaluations); not searched past the global stage: {:.3g} exactly at its optimum, over {:g}x "
+          "the best feasible design found before it ({:.3g})",
+          g.message, where, g.evaluations, exact_at_optimum, kSmallSignalHopeless, best_so_far);
+    } else if (disagree) {
       fid.global_fallback = true;
       cand.summary = Minimize(exact_objective, box.x0, box.lower, box.upper, mo);
       cand.summary.evaluations += 1;
@@ -209,13 +229,8 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
     } else {
       local.x0_cost = exact_at_optimum;  // already scored: BOBYQA starts there
       cand.summary = Minimize(exact_objective, g.x, box.lower, box.upper, local);
-      cand.summary.message = fmt::format(
-          "{} on the small-signal model ({} evaluations{}); then exactly: {}", g.message, g.evaluations,
-          disagree ? fmt::format(", {:.0f} % from the exact cost at its optimum, not searched again: over {:g}x the best "
-                                 "earlier topology's cost",
-                                 100 * fid.global_rel_difference, kSmallSignalHopeless)
-                   : "",
-          cand.summary.message);
+      cand.summary.message =
+          fmt::format("{} {} ({} evaluations); then exactly: {}", g.message, where, g.evaluations, cand.summary.message);
     }
   } else {
     cand.summary = Minimize(objective, box.x0, box.lower, box.upper, mo);
@@ -226,7 +241,14 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   fid.exact_runs = search_runs.exact;
 
   // The E-series neighbourhood, screened at the search's fidelity.
-  const std::vector<CircuitDesign> sets = SnappedNeighbourhood(c, cand.ideal);
+  std::vector<CircuitDesign> sets = SnappedNeighbourhood(c, cand.ideal);
+  if (fid.hopeless && !sets.empty()) {
+    // Not searched further: the set nearest the global optimum stands for the topology.
+    const auto nearest = std::min_element(sets.begin(), sets.end(), [&](const CircuitDesign& a, const CircuitDesign& b) {
+      return LogDistance(c.spec, a, cand.ideal) < LogDistance(c.spec, b, cand.ideal);
+    });
+    sets = {*nearest};
+  }
   const size_t n = sets.size();
   std::vector<double> screened(n), exact(n, NAN);
   std::vector<std::vector<ProfileScore>> scores(n);

@@ -23,10 +23,17 @@ struct SearchBudget {
 /// The largest relative disagreement |exact − small-signal|/exact of the costs at the global
 /// stage's optimum (RunFidelity::kSmallSignal) before the global stage is rerun exactly.
 inline constexpr double kSmallSignalGlobalBound = 0.25;
-/// A topology whose cost at the global optimum is this many times the best earlier topology's on
-/// both models is not searched again exactly when they disagree (it cannot plausibly win: PC1 at
-/// a fast encoder, ~10⁴× the PC2 design on the samples).
+/// A topology whose cost at the global optimum is over this many times the best design of no
+/// violation found before it (an earlier topology's or front end's) on both models is not
+/// searched further: no BOBYQA, and only the E-series set nearest the global optimum is scored
+/// (it cannot plausibly win: PC1 at a fast encoder, ~10⁴× the PC2 design on the samples).
 inline constexpr double kSmallSignalHopeless = 10.0;
+/// The small-signal global stage gives up on a topology (MinimizerOptions::give_up_after) once
+/// it has made kHopelessProbe evaluations none of which comes within kHopelessProbeFactor ×
+/// kSmallSignalHopeless = 100× the best design found before it: PC1 at a fast encoder, ~10⁴×
+/// the PC2 design, is then judged on its best point so far (scored exactly, as any global optimum).
+inline constexpr int kHopelessProbe = 40;
+inline constexpr double kHopelessProbeFactor = 10.0;
 /// E-series sets re-scored on the exact simulator after the averaged screen, per topology.
 inline constexpr int kSearchFinalists = 8;
 /// The largest relative disagreement of the two models on a finalist's cost before the whole
@@ -56,7 +63,8 @@ NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vecto
 /// candidate's runs side by side on `threads` threads (DesignCost), then the joint E-series
 /// neighbourhood of the optimum, its sets on `threads` threads; the best snapped set wins. Every scored set is appended to
 /// `pool` with its cost (the alternatives come from it).
-/// `best_so_far`: the lowest cost of the topologies searched before this one (kSmallSignalHopeless).
+/// `best_so_far`: the lowest cost of a design of no violation found before this one, on an earlier
+/// topology or front end (kSmallSignalHopeless, kHopelessProbe).
 Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudget& budget,
                            std::vector<Alternative>& pool, int threads,
                            double best_so_far = std::numeric_limits<double>::infinity());

@@ -188,6 +188,7 @@ json FrontEndsJson(const DesignResult& r) {
                    {"chosen", o.chosen},
                    {"topology", o.topology},
                    {"cost", std::isfinite(o.cost) ? json(o.cost) : json(nullptr)},
+                   {"searched_in_full", o.topology.empty() ? json(nullptr) : json(!o.cut_short)},
                    {"scores", scores}});
   }
   return out;

@@ -14,6 +14,13 @@
 namespace tachopll {
 namespace {
 
+// `text` with its first letter upper-case (a sentence from a message that starts mid-sentence).
+std::string Capitalised(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  return text;
+}
+
+
 // The logic inputs on pin 14's net besides the PLL's own (the standstill detector's), as
 // "U6 pin 4 and U7 pin 3"; empty when there are none.
 std::string OtherSigInputs(const DesignResult& r) {
@@ -351,8 +358,8 @@ std::string StandstillSection(const DesignResult& r) {
         "**Direction** (two-channel encoder): U7's second flip-flop stores B at A's falling edges (clocked by U5A's "
         "output, D from U5D), and DIR = /Q (J3, through D5 and R33 at VADC) is high forward: B lags A by a quarter "
         "cycle forward, so A falls inside B's high half, and inside its low half backward. The host reads "
-        "+speed or -speed while MOVING is high. On the `reverse` run: {}{}.\n\n",
-        dir.message, dir.meets ? "" : " (**not met**)");
+        "+speed or -speed while MOVING is high. {}{}.\n\n",
+        Capitalised(dir.message), dir.meets ? "" : " (**not met**)");
   }
   return md;
 }

@@ -203,9 +203,18 @@ std::string FrontEndSection(const DesignResult& r) {
                            o.scores[2].metrics.rmse_m_s);
       }
       md += fmt::format("| {} | {} | {} | {} | {} |\n", ToString(o.front_end), o.feasible ? o.topology : "infeasible",
-                        o.feasible ? fmt::format("{:.5f}", o.cost) : "-", rmse, o.chosen ? "**yes**" : "");
+                        o.feasible ? fmt::format("{:.5f}{}", o.cost, o.cut_short ? " (global stage only)" : "") : "-",
+                        rmse, o.chosen ? "**yes**" : "");
     }
     md += "\n";
+    for (const FrontEndOption& o : r.front_ends) {
+      if (!o.cut_short) continue;
+      md += fmt::format(
+          "The {} front end was not searched past the optimiser's global stage: at the global optimum its objective "
+          "came out over {:g}x the best front end's before it, so it cannot plausibly win; its figure is that of "
+          "the E-series set nearest the global optimum.\n\n",
+          ToString(o.front_end), kSmallSignalHopeless);
+    }
   }
   return md;
 }
@@ -361,6 +370,12 @@ std::string AlternativesSection(const DesignResult& r) {
   std::string md = "## Alternatives considered\n\n| topology | cost (mean RMSE + penalties, m/s) | why it lost |\n|---|---|---|\n";
   for (const Candidate& c : r.candidates) {
     std::string why = c.topology == r.chosen.topology ? "chosen" : "higher cost";
+    if (c.fidelity.hopeless) {
+      why += fmt::format("; not searched past the global stage (over {:g}x the best feasible design found before "
+                         "it, {}; its cost is that of the E-series set nearest the global optimum)",
+                         kSmallSignalHopeless,
+                         c.fidelity.small_signal ? "on both the small-signal and the exact model" : "scored exactly");
+    }
     if (!c.violations.empty()) why += "; " + c.violations.front().message;
     for (const ProfileScore& sc : c.scores) {
       if (!sc.locked) {

@@ -128,9 +128,21 @@ TEST_CASE("The work budget refuses what would run for minutes, before any work, 
   CHECK_THAT(check.out, Catch::Contains("design would refuse it"));
   const std::string tiny = EditedSpec(scratch, "hobby-2wd-20slot", "tiny.json",
                                       [](nlohmann::json& j) { j["wheel"]["diameter_m"] = 0.001; });
+  // A 1 mm wheel: the design's own runs fit the budget, but the validation's M method on its
+  // 4096-count reference encoder would need 149 M edges on the square: refused before the search.
   const auto tiny_design = RunTachopll("design " + tiny + " --out " + (scratch / "out").string());
   CHECK(tiny_design.exit_code == 2);
-  CHECK_THAT(tiny_design.err, Catch::Contains("encoder.holes: design would simulate about"));
+  CHECK_THAT(tiny_design.err, Catch::Contains("profiles: the 45.9 s square baseline (the validation's M method on a "
+                                              "4096-count reference encoder) run would need about 149 million"));
+  CHECK_FALSE(fs::exists(scratch / "out"));
+  // 10 kHz ADC with a 1000 s lag allowance: the samples' work (100 s measured, stop 29).
+  const std::string adc10k = EditedSpec(scratch, "hobby-2wd-20slot", "adc10k.json", [](nlohmann::json& j) {
+    j["adc"]["sample_rate_hz"] = 1e4;
+    j["requirements"]["max_lag_s"] = 1000;
+  });
+  const auto adc_design = RunTachopll("design " + adc10k + " --out " + (scratch / "out").string());
+  CHECK(adc_design.exit_code == 2);
+  CHECK_THAT(adc_design.err, Catch::Contains("adc.sample_rate_hz: design would simulate about"));
   fs::remove_all(scratch);
 }
 

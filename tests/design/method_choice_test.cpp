@@ -66,6 +66,18 @@ TEST_CASE("Method table: the PLL is built when it beats the best capture by more
   CHECK(fine.cost_class == "a 4096-line encoder");
 }
 
+TEST_CASE("Method table: the PLL recommended is the built front end, even where another front end scores lower") {
+  // The built 2x reads 0.0100, the 1x shown beside it 0.0095 (the designer chose 2x on its whole
+  // objective). The recommendation is the board whose BOM and netlist the design writes: PLL 2x,
+  // measured against T's 0.0115 (15 % higher).
+  const MethodTable t = BuildMethodTable(Pioneer(), Runs(0.010, 0.0095, 0.0115, 0.013, 0.001),
+                                         {{"2x", 54}, {"1x", 50}}, {{"2x", 7}, {"1x", 6}}, 1e6, 1);
+  CHECK_FALSE(t.capture_wins);
+  CHECK(t.recommended == "PLL 2x");
+  CHECK(t.reason.find("is 15 % higher") != std::string::npos);
+  CHECK(t.reason.find("The PLL 1x reads these profiles at 0.950 %") != std::string::npos);
+}
+
 TEST_CASE("Method table: a capture within 10 % of the PLL wins, the last interval is shown but never recommended") {
   // T full cycle 0.0105 against PLL 2x 0.010: 5 % higher, inside the 10 % margin. T last interval
   // 0.009 is lower still but rests on the duty being exactly ½.

@@ -49,4 +49,38 @@ TEST_CASE("An exception in the objective stops the run and reaches the caller") 
   CHECK_THROWS_WITH(Minimize(bad, {0.0}, {-1.0}, {1.0}, o), "objective failed");
 }
 
+TEST_CASE("A stage gives up after its probe when no cost comes within the bar, and runs on when one does") {
+  // f = 10 + (x − 1)²: its minimum, 10, never comes within a bar of 5, so DIRECT-L stops after
+  // give_up_after evaluations (x0's counted) with the best point it has, and no local stage runs.
+  const Objective above = [](const std::vector<double>& x) { return 10.0 + std::pow(x[0] - 1.0, 2); };
+  int calls = 0;
+  const Objective counted = [&](const std::vector<double>& x) {
+    ++calls;
+    return above(x);
+  };
+  MinimizerOptions o;
+  o.global_algorithm = "GN_DIRECT_L";
+  o.seed_each_stage = false;
+  o.global_max_evaluations = 100;
+  o.give_up_after = 12;
+  o.give_up_above = 5.0;
+  const MinimizationSummary g = Minimize(counted, {0.0}, {-3.0}, {3.0}, o);
+  CHECK(g.termination == TerminationType::kGaveUp);
+  CHECK(g.evaluations == 12);
+  CHECK(calls == 12);
+  CHECK(g.final_cost >= 10.0);
+  CHECK(g.final_cost == Approx(above(g.x)));
+  CHECK_THAT(g.BriefReport(), Catch::Contains("STOPPED EARLY") && Catch::Contains("stopped early after 12 evaluations"));
+  CHECK_THAT(g.message, !Catch::Contains("LN_BOBYQA"));
+
+  // The same function under a bar of 10.5: x0 (f = 11) is above it, DIRECT-L's first thirds
+  // (x = ±2/3: f = 10.11, 12.8) come under it before the 12th evaluation, so the search runs to
+  // its own end and BOBYQA polishes the minimum at x = 1.
+  o.give_up_above = 10.5;
+  const MinimizationSummary r = Minimize(above, {0.0}, {-3.0}, {3.0}, o);
+  CHECK(r.termination != TerminationType::kGaveUp);
+  CHECK(r.x[0] == Approx(1.0).margin(1e-3));
+  CHECK(r.evaluations > 12);
+}
+
 }  // namespace tachopll
