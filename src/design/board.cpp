@@ -751,8 +751,9 @@ Board BuildBoard(const DesignResult& r) {
     if (two_channels) enc.push_back("ENC_B");
     Connector(b, "J1", enc, false,
               fmt::format("encoder: {} in, its supply out at VDD ({:g} V): the encoder must run from VDD and "
-                          "swing 0 ... VDD (an open-collector output does, with R21){}",
+                          "swing 0 ... VDD (an open-collector output does, with {}){}",
                           two_channels ? "A and B" : "A", s.pll.supply.value(),
+                          two_channels ? "R21 and R23" : "R21",
                           s.SupplyMaxV() > 5.5 ? fmt::format("; a 5 V push-pull encoder does not (it cannot reach the "
                                                              "Schmitt trigger's upper threshold at {:g} V): it needs "
                                                              "its own 5 V supply and a level shifter",
