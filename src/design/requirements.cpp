@@ -9,7 +9,7 @@ namespace {
 bool Harmless(const Spec& spec, const Ringing& r) { return r.peak_m_s <= 0.25 * spec.requirements.max_error.value(); }
 
 double SettleLimitS(const Spec& spec, const Ringing& r) {
-  return std::max(kMaxKickSettleCycles / std::max(r.input_hz, 1e-9), 2.0 * spec.requirements.max_lag.value());
+  return KickSettleLimitS(r.input_hz, spec.requirements.max_lag.value());
 }
 
 }  // namespace

@@ -14,7 +14,6 @@ namespace tachopll {
 /// and settling (within 10 % of the peak, or a quarter of the requirement) in at most 10 input
 /// periods or twice requirements.max_lag_s, whichever is longer.
 inline constexpr double kMinKickDamping = 0.2;
-inline constexpr double kMaxKickSettleCycles = 10.0;
 bool KickOk(const Spec& spec, const Ringing& ringing);
 /// How far a kick misses KickOk, relative (0 when it passes), for the optimiser's cost.
 double KickShortfall(const Spec& spec, const Ringing& ringing);

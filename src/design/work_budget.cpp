@@ -49,7 +49,8 @@ double LoopTau(const Spec& spec) {
 
 // One run of profile p from its start, on the exact simulator: the encoder's and the VCO's edges
 // and the ADC's samples. A phase kick is two runs (kicked and not), sampled `dense` times as
-// often from near the kick (Experiment's PreparedProfile::dense, ExpectedRunWork).
+// often over the stretch around the kick (Experiment's PreparedProfile::dense and KickDenseSpan,
+// ExpectedRunWork).
 WorkEstimate ExactRun(const Spec& spec, const Profile& p, double cycles_per_m, double loop_tau) {
   const double duration = p.duration().value();
   double mean = 0.0;
@@ -73,8 +74,11 @@ WorkEstimate ExactRun(const Spec& spec, const Profile& p, double cycles_per_m, d
   if (p.id() == ProfileId::kPhaseKickMinSpeed) {
     const int cap = std::max(1, static_cast<int>(4e5 / (fs * std::max(duration, 1e-3))));
     const double dense = std::clamp(std::ceil(8 * f0 / fs), 1.0, static_cast<double>(cap));
+    // Two runs, each read `dense` times as often over its dense stretch (KickDenseSpan).
+    const DenseSpan span = KickDenseSpan(kKickAtFraction * duration, kKickCycles, f0, spec.requirements.max_lag.value());
+    const double stretch = std::max(0.0, std::min(span.until_s, duration) - span.from_s) * fs;
     w.edges *= 2.0;
-    w.samples *= 2.0 + dense;
+    w.samples = 2.0 * (w.samples + (dense - 1.0) * stretch);
     w.runs = 2.0;
   }
   return w;
@@ -83,7 +87,7 @@ WorkEstimate ExactRun(const Spec& spec, const Profile& p, double cycles_per_m, d
 // The same run where the search scores it on the small-signal model (RunFidelity::kSmallSignal:
 // where the model costs less, Experiment::SmallSignalPays): its samples and
 // kSmallSignalGridPointWork per grid point, a point per 1/kGridPerE of ln f over SIG's range. The
-// kick (densely read, as costly on the model) and the unlocked start (which it refuses) stay exact.
+// kick (whose ringing the model does not hold) and the unlocked start (which it refuses) stay exact.
 WorkEstimate SearchRun(const Spec& spec, const Profile& p, double cycles_per_m, double loop_tau) {
   const WorkEstimate exact = ExactRun(spec, p, cycles_per_m, loop_tau);
   if (p.id() == ProfileId::kPhaseKickMinSpeed || p.id() == ProfileId::kUnlockedStart) return exact;

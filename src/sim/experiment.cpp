@@ -18,6 +18,16 @@ constexpr double kDenseLeadPeriods = 4.0;
 
 }  // namespace
 
+DenseSpan KickDenseSpan(double kick_s, double kick_cycles, double f0_hz, double max_lag_s) {
+  const double period = 1.0 / std::max(f0_hz, 1e-9);
+  // Past twice the settle limit a settling time counts as none (KickShortfall), so the ringing
+  // read to here scores the same as the whole record for any response that does not leave its
+  // band again later: a kick response at a held speed decays, and the dense samples after it
+  // were most of the kick's runs at a fast encoder (fast AMR: 1.5 s of 2 s at 13× the ADC rate).
+  return {std::max(0.0, kick_s - kDenseLeadPeriods * period),
+          kick_s + kKickReadLimits * KickSettleLimitS(f0_hz, max_lag_s) + kick_cycles * period + 2.0 * period};
+}
+
 double WarmupPolicy::Seconds(double initial_frequency_hz) const {
   return std::clamp(periods / std::max(initial_frequency_hz, 1e-3), min_s, max_s);
 }
@@ -65,8 +75,8 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
   q.initial_frequency_hz = p.Speed(Second(0.0)).value() * encoder.SigCyclesPerMetre();
   q.t_begin = -warmup.Seconds(q.initial_frequency_hz);
   if (p.id() == ProfileId::kPhaseKickMinSpeed) {
-    q.kick_s = q.t_end / 4;
-    q.kick_cycles = 0.25;
+    q.kick_s = kKickAtFraction * q.t_end;
+    q.kick_cycles = kKickCycles;
   }
   // The motor grid: 1 ms, finer for fast motors (100 steps per motor period).
   const double step = std::min(1e-3, 0.01 / std::max(spec.motor.natural_frequency.value(), 1e-3));
@@ -91,6 +101,12 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
     const double fs = spec.adc.sample_rate.value();
     const int cap = std::max(1, static_cast<int>(4e5 / (fs * std::max(q.t_end, 1e-3))));
     q.dense = std::clamp(static_cast<int>(std::ceil(8 * q.initial_frequency_hz / fs)), 1, cap);
+    const DenseSpan span =
+        KickDenseSpan(q.kick_s, q.kick_cycles, q.initial_frequency_hz, spec.requirements.max_lag.value());
+    q.dense_from_s = span.from_s;
+    q.dense_until_s = span.until_s;
+    const double last = std::min(span.until_s, q.t_end);
+    q.dense_instants = std::max(0.0, std::floor(last * fs + 1e-9) - std::ceil(span.from_s * fs - 1e-9) + 1.0);
     q.unkicked_edges = Until(q.edges, q.t_end);
     q.edges = Kicked(q.edges, q.kick_s, q.KickShiftS(), q.t_end);
   }
@@ -147,7 +163,8 @@ PllRunOptions Experiment::RunOptions(const PllCircuit& circuit, size_t i) const 
     // smoothing reaches one period back); before that only the ADC's instants matter (the
     // profile's score). Both runs of a kick stride the same instants.
     o.sparse_stride = q.dense;
-    o.dense_from_s = std::max(0.0, q.kick_s - kDenseLeadPeriods / std::max(q.initial_frequency_hz, 1e-9));
+    o.dense_from_s = q.dense_from_s;
+    o.dense_until_s = q.dense_until_s;
   }
   if (!std::isnan(q.unlocked_vco_in)) {
     o.unlocked_vco_in = q.unlocked_vco_in >= kUnlockedAtVdd ? circuit.vdd.value() : q.unlocked_vco_in;
@@ -171,18 +188,21 @@ const std::vector<EncoderEdge>& Experiment::EdgesOn(size_t i, std::uint64_t disc
 
 namespace {
 
-// The ADC's instants k/f_s of a dense run: every sample before its dense stretch (those are the
-// ADC's already), then every `factor`-th (the stretch begins at a multiple of factor).
+// The ADC's instants k/f_s of a dense run: every sample before and after its dense stretch (those
+// are the ADC's already), within it every `factor`-th (the stretch begins at a multiple of factor).
 PllRunResult Decimated(PllRunResult run, int factor) {
   if (factor <= 1) return run;
   std::vector<PllSample> kept;
-  const size_t begin = std::min(run.dense_begin, run.samples.size());
-  kept.reserve(begin + (run.samples.size() - begin) / static_cast<size_t>(factor) + 1);
+  const size_t n = run.samples.size(), begin = std::min(run.dense_begin, n),
+               end = std::max(begin, std::min(run.dense_end, n));
+  kept.reserve(begin + (end - begin) / static_cast<size_t>(factor) + (n - end) + 1);
   kept.insert(kept.end(), run.samples.begin(), run.samples.begin() + static_cast<std::ptrdiff_t>(begin));
-  for (size_t k = begin; k < run.samples.size(); k += static_cast<size_t>(factor)) kept.push_back(run.samples[k]);
+  for (size_t k = begin; k < end; k += static_cast<size_t>(factor)) kept.push_back(run.samples[k]);
+  kept.insert(kept.end(), run.samples.begin() + static_cast<std::ptrdiff_t>(end), run.samples.end());
   run.samples = std::move(kept);
   run.dense_begin = 0;
   run.dense_begin_instant = 0;
+  run.dense_end = std::numeric_limits<size_t>::max();
   return run;
 }
 
@@ -267,16 +287,20 @@ std::optional<Experiment::Run> Experiment::RunProfileSmallSignal(const PllCircui
 bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
   const PreparedProfile& q = prepared_.at(i);
   if (!std::isnan(q.unlocked_vco_in)) return false;
-  // A sample costs about an exact event, a grid point about kSmallSignalGridPointWork; a kick is
-  // two runs.
+  // A phase kick is a large-signal event at the lowest speed, where PC2 acts least often: the
+  // model's ringing is not the exact run's (bench/fidelity_bench section 2, damping exact/model:
+  // Pioneer 1.00/0.43, hobby kit 0.40/0.22, fast AMR 0.49/0.36), and a global stage that read it
+  // there chose worse parts (the Pioneer +7.5 %) or fell back (the two-channel kit: 18x apart at
+  // its optimum). The kick stays exact, as the work budget counts it.
+  if (q.kick_s >= 0) return false;
+  // A sample costs about an exact event, a grid point about kSmallSignalGridPointWork.
   const double span = std::log(std::max(q.sig_max_hz, 1e-6) / std::max(q.sig_min_hz, 1e-6));
   const double points = 1.0 + std::ceil(SmallSignalPllModel::kGridPerE * span);
-  const double samples = (q.t_end * spec_.adc.sample_rate.value() + 1.0) * q.dense;
-  const double runs = q.kick_s >= 0 ? 2.0 : 1.0;
-  const double cost = runs * (samples + kSmallSignalGridPointWork * points);
+  const double samples = q.t_end * spec_.adc.sample_rate.value() + 1.0;
+  const double cost = samples + kSmallSignalGridPointWork * points;
   // Every prepared edge bounds the run's (and spares its start, a settling-time solve, on a slow
   // encoder's runs, where the model never pays).
-  const double most = runs * static_cast<double>(q.edges.size() + q.t.size()) + static_cast<double>(q.dense * q.t.size());
+  const double most = static_cast<double>(q.edges.size() + q.t.size());
   if (cost >= most) return false;
   return cost < ExpectedRunWork(q, RunStartS(circuit, i));
 }
@@ -300,15 +324,20 @@ Ringing Experiment::KickRinging(const PllRunResult& kicked, const PllRunResult& 
   const PreparedProfile& q = prepared_.at(i);
   const double ts = 1.0 / (spec_.adc.sample_rate.value() * q.dense), shift = q.KickShiftS();
   const std::vector<double> all_reading = Speeds(kicked), all_plain = Speeds(unkicked);
-  const std::vector<double> reading(all_reading.begin() + static_cast<std::ptrdiff_t>(std::min(kicked.dense_begin, all_reading.size())),
-                                    all_reading.end());
-  const std::vector<double> plain(all_plain.begin() + static_cast<std::ptrdiff_t>(std::min(unkicked.dense_begin, all_plain.size())),
-                                  all_plain.end());
+  // The dense stretch alone (PreparedProfile::dense_until_s ends it; a run sampled densely
+  // throughout, the averaged model's, is cut there below).
+  const auto stretch = [](const std::vector<double>& all, const PllRunResult& r) {
+    const size_t begin = std::min(r.dense_begin, all.size()), end = std::max(begin, std::min(r.dense_end, all.size()));
+    return std::vector<double>(all.begin() + static_cast<std::ptrdiff_t>(begin),
+                               all.begin() + static_cast<std::ptrdiff_t>(end));
+  };
+  const std::vector<double> reading = stretch(all_reading, kicked), plain = stretch(all_plain, unkicked);
   const double first = static_cast<double>(kicked.dense_begin_instant);
   const double plain_first = static_cast<double>(unkicked.dense_begin_instant);
   std::vector<double> times, measured, reference;
   for (size_t k = 0; k < reading.size(); ++k) {
     const double t = (first + static_cast<double>(k)) * ts;
+    if (t >= q.dense_until_s) break;
     const double at = (t >= q.kick_s ? t + shift : t) / ts - plain_first;
     if (at < 0) continue;
     const size_t j = static_cast<size_t>(at);
@@ -356,7 +385,8 @@ double ExpectedRunWork(const PreparedProfile& p, double start_s) {
   const auto first = std::lower_bound(p.edges.begin(), p.edges.end(), start_s,
                                       [](const EncoderEdge& e, double t) { return e.t < t; });
   const double one = static_cast<double>(p.edges.end() - first) + static_cast<double>(p.t.size());
-  return p.kick_s >= 0 ? 2.0 * one + static_cast<double>(p.dense) * static_cast<double>(p.t.size()) : one;
+  // A kick: two runs, each with (dense − 1) more samples per ADC instant of its dense stretch.
+  return p.kick_s >= 0 ? 2.0 * (one + static_cast<double>(p.dense - 1) * p.dense_instants) : one;
 }
 
 }  // namespace tachopll

@@ -41,6 +41,18 @@ struct WarmupPolicy {
   double CircuitSeconds(const PllCircuit& c, double initial_frequency_hz) const;
 };
 
+/// The stretch [from_s, until_s) in which a phase kick at kick_s of kick_cycles, at SIG frequency
+/// f0_hz, is read densely (PreparedProfile::dense_until_s): from four input periods before it
+/// (KickRinging's smoothing reaches one period back) to kKickReadLimits × KickSettleLimitS after
+/// it, plus the kick's shift and two periods.
+/// phase-kick-min-speed's kick: at this fraction of the profile, by this many SIG cycles.
+inline constexpr double kKickAtFraction = 0.25;
+inline constexpr double kKickCycles = 0.25;
+struct DenseSpan {
+  double from_s{0.0}, until_s{0.0};
+};
+DenseSpan KickDenseSpan(double kick_s, double kick_cycles, double f0_hz, double max_lag_s);
+
 /// The unlocked start's VCO_IN: C2 charged to VDD, as when PC2 drove it up at power-up (the
 /// reading's, and the ADC's, worst case). Experiment::Prepare applies it for kUnlockedStart.
 inline constexpr double kUnlockedAtVdd = 1e300;
@@ -69,6 +81,14 @@ struct PreparedProfile {
   /// (PllRunOptions::sparse_stride); its metrics are taken at the ADC's instants. 1 for every
   /// other profile.
   int dense{1};
+  /// A kick's runs are read densely, and its ringing measured, until here (s; +∞ for every other
+  /// profile): kKickReadLimits settle limits (KickSettleLimitS) after the kick, plus the kick's
+  /// shift and two input periods of smoothing, or the profile's end. An excursion after it is
+  /// not seen; its settling time counts the same for the optimiser as none (KickShortfall).
+  double dense_until_s{std::numeric_limits<double>::infinity()};
+  double dense_from_s{0.0};  ///< where a kick's dense stretch begins (s; KickDenseSpan)
+  /// The ADC instants k/f_s in [dense_from_s, min(dense_until_s, t_end)] (0 without a kick).
+  double dense_instants{0.0};
   double KickShiftS() const { return kick_s >= 0 ? kick_cycles / std::max(initial_frequency_hz, 1e-9) : 0.0; }
   /// unlocked-start: the run starts out of lock with VCO_IN (C2) at this voltage (NaN: locked).
   double unlocked_vco_in{std::numeric_limits<double>::quiet_NaN()};
@@ -85,7 +105,7 @@ struct PreparedProfile {
 /// Which model runs a profile: the exact event-driven simulator, the averaged model wherever
 /// it holds for the circuit (AveragedPllSimulator::Validity) and the exact one elsewhere, or the
 /// small-signal model (SmallSignalPllModel) wherever it costs less than the exact run and the
-/// exact one elsewhere (an unlocked start; a run of few edges).
+/// exact one elsewhere (an unlocked start; a phase kick; a run of few edges).
 enum class RunFidelity { kExact, kAveraged, kSmallSignal };
 
 /// One profile scored for one circuit.
@@ -157,7 +177,8 @@ class Experiment {
   /// quadrature; nullopt for an unlocked start or a failed run.
   std::optional<Run> RunProfileSmallSignal(const PllCircuit& circuit, size_t i) const;
   /// Whether the small-signal model costs less than the exact run of profile i (its samples and
-  /// grid points against the edges from the run's start).
+  /// grid points against the edges from the run's start); never for a phase kick (its ringing is
+  /// large-signal, experiment.cpp) or an unlocked start.
   bool SmallSignalPays(const PllCircuit& circuit, size_t i) const;
   /// Profile i at `fidelity`: averaged where it holds and pays, small-signal where it pays, else
   /// exact.

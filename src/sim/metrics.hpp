@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 namespace tachopll {
@@ -38,6 +39,17 @@ struct Ringing {
   double input_hz{0.0};    ///< the input's frequency during the hold
   bool kicked{false};      ///< a disturbance was measured (a kick profile)
 };
+
+/// The longest a phase kick's response may take to settle (the requirement, design/requirements.hpp):
+/// kMaxKickSettleCycles input periods or twice the lag allowance max_lag_s, whichever is longer (s).
+inline constexpr double kMaxKickSettleCycles = 10.0;
+inline double KickSettleLimitS(double input_hz, double max_lag_s) {
+  return std::max(kMaxKickSettleCycles / std::max(input_hz, 1e-9), 2.0 * max_lag_s);
+}
+/// A kick's response is read for this many settle limits after it (PreparedProfile::dense_until_s):
+/// the optimiser's shortfall for settling (KickShortfall) is the same for any settling time past
+/// twice the limit as for none.
+inline constexpr double kKickReadLimits = 2.0;
 
 /// The response of a reading to a disturbance at `t_event` while the true speed holds: the
 /// deviation (measured − truth, less its mean over [t_event/2, t_event)) smoothed over one

@@ -74,8 +74,9 @@ class PllRun {
   const double phase_step_;
   const long max_events_;
   const double count_from_;  // slips and XOR margins are counted at SIG rises from here
-  const long stride_;        // before dense_index_, only instants that are multiples of it
+  const long stride_;        // outside [dense_index_, dense_end_index_), only instants that are multiples of it
   long dense_index_{0};      // the first instant sampled densely: a multiple of stride_, or last_sample_ + 1
+  long dense_end_index_{0};  // the first instant after the dense stretch: a multiple of stride_, ≥ dense_index_
 
   LoopFilterModel::Vector x_;
   DriveMode mode_{DriveMode::kLow};
@@ -114,11 +115,20 @@ void PllRun::Start(const PllRunOptions& options) {
     const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs_ / static_cast<double>(stride_) - 1e-9) *
                          static_cast<double>(stride_);
     dense_index_ = first >= 0.0 && first < end ? static_cast<long>(first) : static_cast<long>(end);
+    const double until = std::ceil(options.dense_until_s * fs_ / static_cast<double>(stride_) - 1e-9) *
+                         static_cast<double>(stride_);
+    dense_end_index_ = until >= static_cast<double>(dense_index_) && until < end ? static_cast<long>(until)
+                       : until < static_cast<double>(dense_index_)                ? dense_index_
+                                                                                   : static_cast<long>(end);
+  } else {
+    dense_end_index_ = std::max(last_sample_ + 1, 0L);
   }
   result_.dense_begin_instant = dense_index_;
-  // The sparse instants 0, s, 2s, … before dense_index_, then every one up to last_sample_.
-  result_.samples.reserve(
-      static_cast<size_t>(std::max((dense_index_ + stride_ - 1) / stride_ + last_sample_ + 1 - dense_index_, 0L)));
+  // The sparse instants 0, s, 2s, … before dense_index_, every one up to dense_end_index_, then
+  // sparse again up to last_sample_.
+  const long dense = dense_end_index_ - dense_index_;
+  const long sparse = (std::max(last_sample_ + 1, 0L) - dense + stride_ - 1) / stride_ + 1;
+  result_.samples.reserve(static_cast<size_t>(std::max(dense + sparse, 0L)));
   result_.min_phase_margin_rad = kNever;
 }
 
@@ -213,6 +223,7 @@ void PllRun::SkipFallingEdges() {
 void PllRun::OnSample(double t_sample) {
   ++result_.events;
   if (sample_index_ == dense_index_) result_.dense_begin = result_.samples.size();
+  if (sample_index_ == dense_end_index_ && dense_end_index_ > dense_index_) result_.dense_end = result_.samples.size();
   const LoopFilterModel::Vector xs = seg_.State(t_sample - t_seg_);
   PllSample s;
   s.t = t_sample;
@@ -227,8 +238,10 @@ void PllRun::OnSample(double t_sample) {
   s.speed = c_.calibration.Speed(vq);
   result_.samples.push_back(s);
   ++sample_index_;
-  // Before the dense stretch only the ADC's instants: the event loop never stops at the others.
-  while (sample_index_ < dense_index_ && sample_index_ % stride_ != 0) ++sample_index_;
+  // Outside the dense stretch only the ADC's instants: the event loop never stops at the others.
+  while ((sample_index_ < dense_index_ || sample_index_ >= dense_end_index_) && sample_index_ % stride_ != 0) {
+    ++sample_index_;
+  }
 }
 
 // The event loop: at each step the earliest of the next encoder edge, ADC sample and t_end is
@@ -262,7 +275,7 @@ PllRunResult PllRun::Run() {
     }
   }
   if (!std::isfinite(result_.min_phase_margin_rad)) result_.min_phase_margin_rad = 0.0;
-  if (sample_index_ <= dense_index_ && dense_index_ > last_sample_) result_.dense_begin = result_.samples.size();
+  if (dense_index_ > last_sample_) result_.dense_begin = result_.samples.size();  // never reached
   result_.status = SimulationStatus::kReachedEnd;
   result_.message = fmt::format("reached t = {:.6g} s: {} events ({} encoder edges, {} VCO edges), "
                                 "{} cycle slips",

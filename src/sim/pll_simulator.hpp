@@ -37,6 +37,9 @@ struct PllRunOptions {
   /// times its rate). 1: every instant (the default).
   int sparse_stride{1};
   double dense_from_s{0.0};
+  /// The dense stretch ends at the first instant ≥ dense_until_s that is a multiple of
+  /// sparse_stride; from there on only those multiples are sampled again (+∞: it runs to t_end).
+  double dense_until_s{std::numeric_limits<double>::infinity()};
 };
 
 enum class SimulationStatus { kReachedEnd, kFailed };
@@ -64,6 +67,9 @@ struct PllRunResult {
   /// for a run sampled at every instant.
   size_t dense_begin{0};
   long dense_begin_instant{0};
+  /// samples[dense_end] is the first sample after the dense stretch (at a multiple of
+  /// sparse_stride; PllRunOptions::dense_until_s); SIZE_MAX: the stretch runs to the last sample.
+  size_t dense_end{std::numeric_limits<size_t>::max()};
   bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }
 };
 

@@ -148,18 +148,23 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
     r.message = "small-signal model: an unlocked start, no sample instant or more post-filter sections than it takes";
     return out;
   }
-  // The sampled instants, as PllSimulator's: every stride-th before the dense stretch, then all.
+  // The sampled instants, as PllSimulator's: every stride-th outside the dense stretch
+  // [dense_index, dense_end_index), all inside it.
   const long stride = std::max(o.sparse_stride, 1);
-  long dense_index = 0;
+  long dense_index = 0, dense_end_index = last + 1;
   if (stride > 1) {
     const double end = static_cast<double>(last + 1);
     const double first =
         std::ceil(std::max(o.dense_from_s, 0.0) * fs / static_cast<double>(stride) - 1e-9) * static_cast<double>(stride);
     dense_index = first >= 0.0 && first < end ? static_cast<long>(first) : static_cast<long>(end);
+    const double until = std::ceil(o.dense_until_s * fs / static_cast<double>(stride) - 1e-9) * static_cast<double>(stride);
+    dense_end_index = until >= static_cast<double>(dense_index) && until < end ? static_cast<long>(until)
+                      : until < static_cast<double>(dense_index)                ? dense_index
+                                                                                 : last + 1;
   }
   r.dense_begin_instant = dense_index;
   std::vector<long> instants;
-  for (long k = 0; k <= last; k += k < dense_index ? stride : 1) instants.push_back(k);
+  for (long k = 0; k <= last; k += k < dense_index || k >= dense_end_index ? stride : 1) instants.push_back(k);
   std::vector<double> sig(instants.size());
   double f_lo = std::max(o.initial_frequency_hz, 1e-6), f_hi = f_lo;
   for (size_t j = 0; j < instants.size(); ++j) {
@@ -312,7 +317,7 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       const double u = sig[j - 1], du = sig[j] - sig[j - 1];
       g = &point(0.5 * (sig[j - 1] + sig[j]));
       if (!runaway) {
-        const Step& s = step(g->lin, stride == 1 || instants[j - 1] >= dense_index);
+        const Step& s = step(g->lin, stride == 1 || instants[j] - instants[j - 1] == 1);
         x = s.phi * x + s.gu * u + s.gd * du + s.ge;
       }
     }
@@ -324,6 +329,7 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       kicked = true;
     }
     if (instants[j] == dense_index) r.dense_begin = r.samples.size();
+    if (instants[j] == dense_end_index && dense_end_index > dense_index) r.dense_end = r.samples.size();
     const double phi = x(0);
     if (t >= o.count_slips_from_s && !runaway) {
       if (!counting) {

@@ -88,7 +88,8 @@ class SmallSignalPllModel {
   SmallSignalPllModel(const PllCircuit& circuit, double sig_duty);
 
   /// The run over the sample instants k/f_s in [0, t_end] (f_s the circuit's ADC rate; before
-  /// options.dense_from_s only every sparse_stride-th, as PllSimulator samples), from the locked
+  /// options.dense_from_s and from options.dense_until_s on only every sparse_stride-th, as
+  /// PllSimulator samples), from the locked
   /// state at options.initial_frequency_hz at t = 0 (the warm-up holds that frequency). SIG's
   /// frequency at t is motion.Speed(t)·sig_cycles_per_metre. A kick of `kick_cycles` at `kick_s`
   /// (< 0: none). The ripple's mean square counts the instants from score_from_s on that are

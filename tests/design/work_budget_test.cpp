@@ -47,8 +47,10 @@ TEST_CASE("Work estimate of a fast encoder's run counts the loop's own warm-up, 
 TEST_CASE("Work estimate of the phase kick counts its two runs and its dense reading, by hand") {
   // Geared motor (1x): 12 ppr × 30 turns per wheel turn on Ø 90 mm, 1273.2 Hz per m/s; the kick
   // holds the lowest speed, 0.16 m/s (203.7 Hz), read at 200 Hz. Its runs, kicked and not, are
-  // sampled ceil(8·203.7/200) = 9 times as often from the kick (Experiment's dense): 2 runs of
-  // the plain hold's edges, and (2 + 9) × its samples (ExpectedRunWork's count).
+  // sampled ceil(8·203.7/200) = 9 times as often around the kick (Experiment's dense): 2 runs of
+  // the plain hold's edges, and 2 × (its samples + 8 more per ADC instant of the dense stretch).
+  // The stretch (KickDenseSpan): from 4 periods before the kick at a quarter of the run to
+  // 2 × max(10 periods, 2 × max_lag_s) + a quarter period + 2 periods after it.
   const Spec s = LoadSpecFile(test::SourcePath("designs/geared-motor-12ppr.json"));
   const FrequencyWindow w = ComputeFrequencyWindow(s);
   const Profile kick = NamedProfile(ProfileId::kPhaseKickMinSpeed, s, w);
@@ -64,7 +66,14 @@ TEST_CASE("Work estimate of the phase kick counts its two runs and its dense rea
   const WorkEstimate k = EstimateRuns(s, {kick}), h = EstimateRuns(s, {hold});
   CHECK(k.runs == 2.0);
   CHECK(k.edges == Approx(2.0 * h.edges).epsilon(1e-9));
-  CHECK(k.samples == Approx((2.0 + dense) * h.samples).epsilon(1e-9));
+  const double kick_s = kick.duration().value() / 4, period = 1.0 / f0;
+  const double limit = std::max(10 * period, 2 * s.requirements.max_lag.value());
+  const double until = std::min(kick_s + 2 * limit + 2.25 * period, kick.duration().value());
+  const double stretch = (until - (kick_s - 4 * period)) * fs;
+  CHECK(stretch < h.samples);  // the stretch ends before the run does
+  CHECK(k.samples == Approx(2.0 * (h.samples + (dense - 1) * stretch)).epsilon(1e-9));
+  // As the experiment prepares it: the stretch's ADC instants, to one at either end.
+  CHECK(Experiment(s, {kick}, 1).at(0).dense_instants == Approx(stretch).margin(2.0));
 }
 
 TEST_CASE("The design estimate counts the global stage on the small-signal model where it pays") {

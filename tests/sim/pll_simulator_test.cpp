@@ -123,6 +123,40 @@ TEST_CASE("A run sampled sparsely before its dense stretch reads as the dense ru
   }
 }
 
+TEST_CASE("A dense stretch that ends before the run's end reads the ADC's instants again after it") {
+  // 1 kHz ADC, 4x dense: instants k/4000 s. Dense over [0.75 s, 1.0 s): instants 3000 … 3999 (1.0 s
+  // is instant 4000, a multiple of 4); before and from 4000 on every 4th: 750 + 1000 + 501 samples.
+  for (PhaseComparator pc : {PhaseComparator::kPc1, PhaseComparator::kPc2}) {
+    PllCircuit c = pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit();
+    c.adc.sample_rate = Hertz(4000.0);
+    const std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -40, 80);
+    PllRunOptions o;
+    o.t_begin = Second(-1.0);
+    o.t_end = Second(1.5);
+    o.initial_frequency_hz = 40.0;
+    const PllRunResult dense = PllSimulator(c).Run(edges, o);
+    o.sparse_stride = 4;
+    o.dense_from_s = 0.7499;
+    o.dense_until_s = 0.9999;  // rounds up to instant 4000
+    const PllRunResult cut = PllSimulator(c).Run(edges, o);
+    INFO(static_cast<int>(pc));
+    CHECK(cut.dense_begin == 750);
+    CHECK(cut.dense_end == 1750);
+    REQUIRE(cut.samples.size() == 750 + 1000 + 501);
+    for (size_t k = 0; k < cut.samples.size(); ++k) {
+      const size_t instant = k < 750 ? 4 * k : k < 1750 ? 3000 + (k - 750) : 4000 + 4 * (k - 1750);
+      INFO(k);
+      REQUIRE(cut.samples[k].t == dense.samples[instant].t);
+      CHECK(cut.samples[k].vco_in == Approx(dense.samples[instant].vco_in).margin(1e-9));
+    }
+    // Without an end the stretch runs to the last sample, as before.
+    o.dense_until_s = std::numeric_limits<double>::infinity();
+    const PllRunResult open = PllSimulator(c).Run(edges, o);
+    CHECK(open.samples.size() == 750 + 3001);
+    CHECK(open.dense_end == std::numeric_limits<size_t>::max());
+  }
+}
+
 TEST_CASE("PC2 reads only SIG's rising edges: the duty changes no sample, from an unlocked start too") {
   // PC2 is edge-triggered (pll_simulator.hpp): SIG's falling edges are counted but change nothing,
   // so a 20 % and an 80 % duty give the same run. From VCO_IN at VDD the loop first pumps down,

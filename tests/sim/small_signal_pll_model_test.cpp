@@ -94,6 +94,40 @@ TEST_CASE("A PC2 loop without R4 runs away on the small-signal model") {
   CHECK_FALSE(small->score.locked);
 }
 
+TEST_CASE("A kick's runs are read densely only around the kick, on both models, and the kick stays exact") {
+  // The fast AMR: a 2 s hold at 1592 Hz, the kick at 0.5 s; max_lag_s 0.05, so the settle limit is
+  // max(10 periods, 2 x 0.05 s) = 0.1 s and the dense stretch ends 2 x 0.1 s + the kick's quarter
+  // period + two periods after the kick, about 0.70 s, instead of running to 2 s.
+  const FastAmr a;
+  const size_t i = a.Index(ProfileId::kPhaseKickMinSpeed);
+  const PreparedProfile& q = a.ex.at(i);
+  const double period = 1.0 / q.initial_frequency_hz;
+  CHECK(q.dense_until_s == Approx(q.kick_s + 0.2 + 2.25 * period));
+  CHECK(q.dense_from_s == Approx(q.kick_s - 4 * period));
+  const Experiment::Run exact = a.ex.RunProfile(a.circuit, i);
+  const std::optional<Experiment::Run> small = a.ex.RunProfileSmallSignal(a.circuit, i);
+  REQUIRE(small);
+  for (const Experiment::Run* r : {&exact, &*small}) {
+    // The score's record is the ADC's instants; the dense runs end their stretch at dense_until_s.
+    CHECK(r->pll.samples.size() == q.t.size());
+    const PllRunResult& k = r->kicked_dense;
+    REQUIRE(k.dense_end < k.samples.size());
+    // The first ADC instant at or after dense_until_s ends the stretch.
+    const double ts = 1.0 / a.loaded.spec.adc.sample_rate.value();
+    CHECK(k.samples[k.dense_end].t >= q.dense_until_s);
+    CHECK(k.samples[k.dense_end].t - ts < q.dense_until_s);
+    CHECK(k.samples[k.dense_end + 1].t - k.samples[k.dense_end].t == Approx(ts));
+    CHECK(k.samples[k.dense_end - 1].t - k.samples[k.dense_end - 2].t == Approx(ts / q.dense));
+    CHECK(k.samples.size() == r->plain_dense.samples.size());
+    CHECK(k.samples.size() < q.t.size() + static_cast<size_t>(q.dense) * static_cast<size_t>(q.dense_instants));
+  }
+  CHECK(exact.kicked_dense.samples.size() == small->kicked_dense.samples.size());
+  // The model's ringing is not the exact run's (bench/fidelity_bench section 2): the kick is
+  // never scored on it, however cheap its run.
+  CHECK_FALSE(a.ex.SmallSignalPays(a.circuit, i));
+  CHECK_FALSE(a.ex.RunAndScore(a.circuit, i, RunFidelity::kSmallSignal).small_signal);
+}
+
 TEST_CASE("The small-signal model refuses an unlocked start") {
   const FastAmr a;
   const Experiment ex(a.loaded.spec, {NamedProfile(ProfileId::kUnlockedStart, a.loaded.spec, a.w)}, 1);
