@@ -32,7 +32,11 @@ inline constexpr double kSmallSignalHopeless = 10.0;
 /// it has made kHopelessProbe evaluations none of which comes within kHopelessProbeFactor ×
 /// kSmallSignalHopeless = 100× the best design found before it: PC1 at a fast encoder, ~10⁴×
 /// the PC2 design, is then judged on its best point so far (scored exactly, as any global optimum).
-inline constexpr int kHopelessProbe = 40;
+/// 12: DIRECT-L's first iteration on the search boxes of 2 to 4 parameters (search_space.cpp),
+/// the box's centre and a third of the box either way along every axis (2n + 1 ≤ 9 evaluations),
+/// and the first divisions after it. (40 until stop 30: PC1 at the fast AMR, ~10⁴× behind after
+/// its first 12 as after 40, spent 1.8 s on them.)
+inline constexpr int kHopelessProbe = 12;
 inline constexpr double kHopelessProbeFactor = 10.0;
 /// E-series sets re-scored on the exact simulator after the averaged screen, per topology.
 inline constexpr int kSearchFinalists = 8;

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -173,15 +174,17 @@ TEST_CASE("A topology far behind the best so far is not searched past the global
   CHECK_FALSE(s.chosen.fidelity.hopeless);
   REQUIRE(s.candidates.size() == e.candidates.size());
   int cut = 0;
-  for (size_t k = 0; k < s.candidates.size(); ++k) {
-    const Candidate& c = s.candidates[k];
-    REQUIRE(c.topology == e.candidates[k].topology);
+  for (const Candidate& c : s.candidates) {
+    // The candidates are listed best first, so the two searches may list the losers in another order.
+    const auto same = std::find_if(e.candidates.begin(), e.candidates.end(),
+                                   [&](const Candidate& x) { return x.topology == c.topology; });
+    REQUIRE(same != e.candidates.end());
     if (ComparatorOf(c.topology) == PhaseComparator::kPc2) continue;
     ++cut;
     CHECK(c.fidelity.hopeless);
     CHECK(c.cost > kSmallSignalHopeless * s.chosen.cost);
     CHECK(c.summary.evaluations == 1);  // exact: the global optimum's alone
-    CHECK(c.fidelity.exact_runs < e.candidates[k].fidelity.exact_runs);
+    CHECK(c.fidelity.exact_runs < same->fidelity.exact_runs);
     CHECK_THAT(c.summary.message, Catch::Contains("not searched past the global stage"));
     if (c.topology == Topology::kPc1Rc) {
       CHECK(c.summary.termination == TerminationType::kGaveUp);
