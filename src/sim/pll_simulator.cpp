@@ -109,20 +109,9 @@ void PllRun::Start(const PllRunOptions& options) {
   BeginSegment(t_begin, theta);
   target_ = (std::floor(theta / phase_step_) + 1.0) * phase_step_;
   last_sample_ = static_cast<long>(std::floor(t_end_ * fs_ + 1e-9));
-  if (stride_ > 1) {
-    // In double until it is known to fit (a NaN or huge dense_from_s: no dense stretch).
-    const double end = static_cast<double>(std::max(last_sample_ + 1, 0L));
-    const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs_ / static_cast<double>(stride_) - 1e-9) *
-                         static_cast<double>(stride_);
-    dense_index_ = first >= 0.0 && first < end ? static_cast<long>(first) : static_cast<long>(end);
-    const double until = std::ceil(options.dense_until_s * fs_ / static_cast<double>(stride_) - 1e-9) *
-                         static_cast<double>(stride_);
-    dense_end_index_ = until >= static_cast<double>(dense_index_) && until < end ? static_cast<long>(until)
-                       : until < static_cast<double>(dense_index_)                ? dense_index_
-                                                                                   : static_cast<long>(end);
-  } else {
-    dense_end_index_ = std::max(last_sample_ + 1, 0L);
-  }
+  const DenseStretch stretch = DenseStretchOf(options, fs_, last_sample_);
+  dense_index_ = stretch.begin;
+  dense_end_index_ = stretch.end;
   result_.dense_begin_instant = dense_index_;
   // The sparse instants 0, s, 2s, … before dense_index_, every one up to dense_end_index_, then
   // sparse again up to last_sample_.
@@ -285,6 +274,20 @@ PllRunResult PllRun::Run() {
 }
 
 }  // namespace
+
+DenseStretch DenseStretchOf(const PllRunOptions& options, double fs, long last) {
+  const long stride = std::max(options.sparse_stride, 1);
+  const long n = std::max(last + 1, 0L);
+  if (stride == 1) return {0, n};
+  // In double until it is known to fit (a NaN or huge dense_from_s: no dense stretch; a NaN or
+  // huge dense_until_s: to the end).
+  const double end = static_cast<double>(n), step = static_cast<double>(stride);
+  const double first = std::ceil(std::max(options.dense_from_s, 0.0) * fs / step - 1e-9) * step;
+  const long begin = first >= 0.0 && first < end ? static_cast<long>(first) : n;
+  const double until = std::ceil(options.dense_until_s * fs / step - 1e-9) * step;
+  const long stop = until < static_cast<double>(begin) ? begin : until < end ? static_cast<long>(until) : n;
+  return {begin, stop};
+}
 
 double LockedStartTheta(const PllCircuit& circuit, const std::vector<EncoderEdge>& edges,
                         double t_begin, double initial_frequency_hz) {

@@ -73,6 +73,15 @@ struct PllRunResult {
   bool locked() const { return cycle_slips == 0 && first_phase_limit_s < 0; }
 };
 
+/// A run's densely sampled instants [begin, end) among the sample instants 0 … last at f_s
+/// (PllRunOptions::sparse_stride, dense_from_s, dense_until_s): multiples of the stride, end ≥
+/// begin; begin = last + 1 where the stretch never begins (a NaN or late dense_from_s); [0, last + 1)
+/// for a stride of 1. PllSimulator and SmallSignalPllModel sample the same instants by it.
+struct DenseStretch {
+  long begin{0}, end{0};
+};
+DenseStretch DenseStretchOf(const PllRunOptions& options, double fs, long last);
+
 /// The VCO phase (cycles) at `t_begin` of the locked start PllSimulator::Run uses: the VCO lags
 /// the first SIG rising edge at or after t_begin by the phase its comparator needs at the locked
 /// VCO_IN (PC1: V/(2·VDD) cycles, kept within 0.02…0.48; PC2: 1e-3). Netlists use it too, so that

@@ -151,17 +151,8 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
   // The sampled instants, as PllSimulator's: every stride-th outside the dense stretch
   // [dense_index, dense_end_index), all inside it.
   const long stride = std::max(o.sparse_stride, 1);
-  long dense_index = 0, dense_end_index = last + 1;
-  if (stride > 1) {
-    const double end = static_cast<double>(last + 1);
-    const double first =
-        std::ceil(std::max(o.dense_from_s, 0.0) * fs / static_cast<double>(stride) - 1e-9) * static_cast<double>(stride);
-    dense_index = first >= 0.0 && first < end ? static_cast<long>(first) : static_cast<long>(end);
-    const double until = std::ceil(o.dense_until_s * fs / static_cast<double>(stride) - 1e-9) * static_cast<double>(stride);
-    dense_end_index = until >= static_cast<double>(dense_index) && until < end ? static_cast<long>(until)
-                      : until < static_cast<double>(dense_index)                ? dense_index
-                                                                                 : last + 1;
-  }
+  const DenseStretch stretch = DenseStretchOf(o, fs, last);
+  const long dense_index = stretch.begin, dense_end_index = stretch.end;
   r.dense_begin_instant = dense_index;
   std::vector<long> instants;
   for (long k = 0; k <= last; k += k < dense_index || k >= dense_end_index ? stride : 1) instants.push_back(k);

@@ -10,6 +10,22 @@
 namespace tachopll {
 namespace {
 
+// The dense-stretch tests' run: a 40 Hz square wave on the known-answer circuit read at 4 kHz
+// (instants k/4000 s), from a locked start 1 s before t = 0 to 1.5 s.
+struct DenseRun {
+  PllCircuit c;
+  std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -40, 80);
+  PllRunOptions o;
+  explicit DenseRun(PhaseComparator pc)
+      : c(pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit()) {
+    c.adc.sample_rate = Hertz(4000.0);
+    o.t_begin = Second(-1.0);
+    o.t_end = Second(1.5);
+    o.initial_frequency_hz = 40.0;
+  }
+  PllRunResult Run() const { return PllSimulator(c).Run(edges, o); }
+};
+
 // Issue #4's step: 0.2 → 1.2 m/s at t = 1 s through the motor response, Pioneer wheel, 38 holes.
 ScenarioResult KnownAnswerStep(double motor_fn_hz) {
   Spec s = test::PaperPioneerSpec();  // the paper's disc: no hole errors
@@ -78,17 +94,12 @@ TEST_CASE("A run sampled sparsely before its dense stretch reads as the dense ru
   // 1 kHz ADC, 4x dense: instants k/4000 s. Before the dense stretch (from 0.75 s, instant 3000, a
   // multiple of 4) only every 4th instant, the ADC's; from it on, every instant.
   for (PhaseComparator pc : {PhaseComparator::kPc1, PhaseComparator::kPc2}) {
-    PllCircuit c = pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit();
-    c.adc.sample_rate = Hertz(4000.0);
-    const std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -40, 80);
-    PllRunOptions o;
-    o.t_begin = Second(-1.0);
-    o.t_end = Second(1.5);
-    o.initial_frequency_hz = 40.0;
-    const PllRunResult dense = PllSimulator(c).Run(edges, o);
+    DenseRun run(pc);
+    PllRunOptions& o = run.o;
+    const PllRunResult dense = run.Run();
     o.sparse_stride = 4;
     o.dense_from_s = 0.7499;  // rounds up to the next multiple of 4: instant 3000
-    const PllRunResult sparse = PllSimulator(c).Run(edges, o);
+    const PllRunResult sparse = run.Run();
     INFO(static_cast<int>(pc));
     REQUIRE(dense.samples.size() == 6001);
     CHECK(sparse.dense_begin_instant == 3000);
@@ -105,19 +116,19 @@ TEST_CASE("A run sampled sparsely before its dense stretch reads as the dense ru
     CHECK(sparse.vco_edges == dense.vco_edges);
     // A dense stretch from 0 is the dense run; one past the end (or NaN) leaves the ADC's instants.
     o.dense_from_s = 0.0;
-    const PllRunResult from_zero = PllSimulator(c).Run(edges, o);
+    const PllRunResult from_zero = run.Run();
     CHECK(from_zero.samples.size() == dense.samples.size());
     CHECK(from_zero.dense_begin == 0);
     for (double beyond : {10.0, std::nan("")}) {
       o.dense_from_s = beyond;
-      const PllRunResult none = PllSimulator(c).Run(edges, o);
+      const PllRunResult none = run.Run();
       CHECK(none.samples.size() == 1501);  // instants 0, 4, …, 6000
       CHECK(none.dense_begin == none.samples.size());
     }
     // Stopped by the bound on work before the dense stretch: no sample is marked dense.
     o.dense_from_s = 0.7499;
     o.max_events = 500;
-    const PllRunResult stopped = PllSimulator(c).Run(edges, o);
+    const PllRunResult stopped = run.Run();
     REQUIRE(stopped.status == SimulationStatus::kFailed);
     CHECK(stopped.dense_begin == stopped.samples.size());
   }
@@ -127,18 +138,13 @@ TEST_CASE("A dense stretch that ends before the run's end reads the ADC's instan
   // 1 kHz ADC, 4x dense: instants k/4000 s. Dense over [0.75 s, 1.0 s): instants 3000 … 3999 (1.0 s
   // is instant 4000, a multiple of 4); before and from 4000 on every 4th: 750 + 1000 + 501 samples.
   for (PhaseComparator pc : {PhaseComparator::kPc1, PhaseComparator::kPc2}) {
-    PllCircuit c = pc == PhaseComparator::kPc2 ? test::KnownAnswerPc2Circuit() : test::KnownAnswerCircuit();
-    c.adc.sample_rate = Hertz(4000.0);
-    const std::vector<EncoderEdge> edges = test::SquareWave(40.0, 0.5, -40, 80);
-    PllRunOptions o;
-    o.t_begin = Second(-1.0);
-    o.t_end = Second(1.5);
-    o.initial_frequency_hz = 40.0;
-    const PllRunResult dense = PllSimulator(c).Run(edges, o);
+    DenseRun run(pc);
+    PllRunOptions& o = run.o;
+    const PllRunResult dense = run.Run();
     o.sparse_stride = 4;
     o.dense_from_s = 0.7499;
     o.dense_until_s = 0.9999;  // rounds up to instant 4000
-    const PllRunResult cut = PllSimulator(c).Run(edges, o);
+    const PllRunResult cut = run.Run();
     INFO(static_cast<int>(pc));
     CHECK(cut.dense_begin == 750);
     CHECK(cut.dense_end == 1750);
@@ -151,7 +157,7 @@ TEST_CASE("A dense stretch that ends before the run's end reads the ADC's instan
     }
     // Without an end the stretch runs to the last sample, as before.
     o.dense_until_s = std::numeric_limits<double>::infinity();
-    const PllRunResult open = PllSimulator(c).Run(edges, o);
+    const PllRunResult open = run.Run();
     CHECK(open.samples.size() == 750 + 3001);
     CHECK(open.dense_end == std::numeric_limits<size_t>::max());
   }
