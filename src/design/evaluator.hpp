@@ -34,7 +34,7 @@ class Evaluator {
   /// of the PC1 phase margin below 0.3 rad, plus max_speed per second of lag over
   /// requirements.max_lag_s where the speed changes, plus max_speed times the relative shortfall
   /// of a phase kick's effective damping below kMinKickDamping and its settling beyond
-  /// kMaxKickSettleCycles, requirements.hpp, plus max_speed times the relative excess of the
+  /// kMaxKickSettleCycles, sim/metrics.hpp, plus max_speed times the relative excess of the
   /// phase error over half a cycle, the margin against slipping in other builds).
   double Cost(const std::vector<ProfileScore>& scores) const;
 

@@ -42,7 +42,9 @@ std::string FirstFailure(const Spec& spec, const std::vector<ProfileScore>& scor
 double KickMargin(const Spec& spec, const Ringing& r) {
   if (!r.kicked) return 1.0;
   const double harmless = 1.0 - r.peak_m_s / (0.25 * spec.requirements.max_error.value());
-  const double settles = r.settle_s >= 0 ? 1.0 - r.settle_s / SettleLimitS(spec, r) : -1.0;
+  // Settling past twice the limit counts as never (as in KickShortfall): the kick's response is
+  // read only that far (PreparedProfile::dense_until_s), so the margin does not depend on it.
+  const double settles = r.settle_s >= 0 ? std::max(-1.0, 1.0 - r.settle_s / SettleLimitS(spec, r)) : -1.0;
   return std::max(harmless, std::min(r.damping / kMinKickDamping - 1.0, settles));
 }
 

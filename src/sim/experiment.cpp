@@ -20,10 +20,12 @@ constexpr double kDenseLeadPeriods = 4.0;
 
 DenseSpan KickDenseSpan(double kick_s, double kick_cycles, double f0_hz, double max_lag_s) {
   const double period = 1.0 / std::max(f0_hz, 1e-9);
-  // Past twice the settle limit a settling time counts as none (KickShortfall), so the ringing
-  // read to here scores the same as the whole record for any response that does not leave its
-  // band again later: a kick response at a held speed decays, and the dense samples after it
-  // were most of the kick's runs at a fast encoder (fast AMR: 1.5 s of 2 s at 13× the ADC rate).
+  // Past twice the settle limit a settling time counts as none (KickShortfall, KickMargin), so
+  // the ringing read to here scores as the whole record did, except for a response that settles
+  // and leaves its band again later, or whose swing back (the damping's second lobe) or peak comes
+  // after it: a ringing period over ~2 limits, a loop that misses the settle limit either way. A
+  // kick response at a held speed decays, and the dense samples after it were most of the kick's
+  // runs at a fast encoder (fast AMR: 1.50 s of 2 s at 13× the ADC rate).
   return {std::max(0.0, kick_s - kDenseLeadPeriods * period),
           kick_s + kKickReadLimits * KickSettleLimitS(f0_hz, max_lag_s) + kick_cycles * period + 2.0 * period};
 }
@@ -105,8 +107,14 @@ PreparedProfile Prepare(const Spec& spec, const Profile& p, const EncoderModel& 
         KickDenseSpan(q.kick_s, q.kick_cycles, q.initial_frequency_hz, spec.requirements.max_lag.value());
     q.dense_from_s = span.from_s;
     q.dense_until_s = span.until_s;
-    const double last = std::min(span.until_s, q.t_end);
-    q.dense_instants = std::max(0.0, std::floor(last * fs + 1e-9) - std::ceil(span.from_s * fs - 1e-9) + 1.0);
+    // The runs' own instants (RunOptions: `dense` × the ADC's rate, stride `dense`).
+    PllRunOptions o;
+    o.sparse_stride = q.dense;
+    o.dense_from_s = span.from_s;
+    o.dense_until_s = span.until_s;
+    const double rate = fs * q.dense;
+    const DenseStretch in = DenseStretchOf(o, rate, static_cast<long>(std::floor(q.t_end * rate + 1e-9)));
+    q.dense_instants = static_cast<double>(in.end - in.begin) / q.dense;
     q.unkicked_edges = Until(q.edges, q.t_end);
     q.edges = Kicked(q.edges, q.kick_s, q.KickShiftS(), q.t_end);
   }

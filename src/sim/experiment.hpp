@@ -41,13 +41,14 @@ struct WarmupPolicy {
   double CircuitSeconds(const PllCircuit& c, double initial_frequency_hz) const;
 };
 
+/// phase-kick-min-speed's kick: at this fraction of the profile, by this many SIG cycles.
+inline constexpr double kKickAtFraction = 0.25;
+inline constexpr double kKickCycles = 0.25;
+
 /// The stretch [from_s, until_s) in which a phase kick at kick_s of kick_cycles, at SIG frequency
 /// f0_hz, is read densely (PreparedProfile::dense_until_s): from four input periods before it
 /// (KickRinging's smoothing reaches one period back) to kKickReadLimits × KickSettleLimitS after
 /// it, plus the kick's shift and two periods.
-/// phase-kick-min-speed's kick: at this fraction of the profile, by this many SIG cycles.
-inline constexpr double kKickAtFraction = 0.25;
-inline constexpr double kKickCycles = 0.25;
 struct DenseSpan {
   double from_s{0.0}, until_s{0.0};
 };
@@ -83,11 +84,12 @@ struct PreparedProfile {
   int dense{1};
   /// A kick's runs are read densely, and its ringing measured, until here (s; +∞ for every other
   /// profile): kKickReadLimits settle limits (KickSettleLimitS) after the kick, plus the kick's
-  /// shift and two input periods of smoothing, or the profile's end. An excursion after it is
-  /// not seen; its settling time counts the same for the optimiser as none (KickShortfall).
+  /// shift and two input periods of smoothing, or the profile's end. An excursion, a late peak or
+  /// a swing back after it is not seen; a settling time past it counts as none (KickShortfall).
   double dense_until_s{std::numeric_limits<double>::infinity()};
   double dense_from_s{0.0};  ///< where a kick's dense stretch begins (s; KickDenseSpan)
-  /// The ADC instants k/f_s in [dense_from_s, min(dense_until_s, t_end)] (0 without a kick).
+  /// The ADC instants k/f_s in [dense_from_s, dense_until_s) up to t_end, as the runs' dense
+  /// stretch counts them (DenseStretchOf; 0 without a kick).
   double dense_instants{0.0};
   double KickShiftS() const { return kick_s >= 0 ? kick_cycles / std::max(initial_frequency_hz, 1e-9) : 0.0; }
   /// unlocked-start: the run starts out of lock with VCO_IN (C2) at this voltage (NaN: locked).
@@ -149,8 +151,8 @@ class Experiment {
   struct Run {
     PllRunResult pll;     ///< at the ADC's instants in [0, t_end]
     ProfileScore score;   ///< against the truth (see Score)
-    /// A kick profile's runs, kicked and not, dense from PllRunResult::dense_begin on
-    /// (PreparedProfile::dense); empty otherwise.
+    /// A kick profile's runs, kicked and not, dense over [PllRunResult::dense_begin, dense_end)
+    /// (PreparedProfile::dense, dense_until_s); empty otherwise.
     PllRunResult kicked_dense, plain_dense;
   };
   /// The PLL on profile i's edges from its locked start at RunStartS to t_end, scored; a run
@@ -222,7 +224,8 @@ inline constexpr double kSmallSignalGridPointWork = 200.0;
 
 /// What a run of profile `p` from `start_s` is expected to cost, to hand the largest out first
 /// and to weigh one fidelity's work against another's: the encoder edges from `start_s` on plus
-/// the ADC samples; a phase kick is two runs, sampled `dense` times as often from near the kick.
+/// the ADC samples; a phase kick is two runs, sampled `dense` times as often over their dense
+/// stretch (KickDenseSpan).
 double ExpectedRunWork(const PreparedProfile& p, double start_s);
 
 /// The readings of a run as speeds (m/s), one per ADC sample.

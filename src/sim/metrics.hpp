@@ -47,8 +47,8 @@ inline double KickSettleLimitS(double input_hz, double max_lag_s) {
   return std::max(kMaxKickSettleCycles / std::max(input_hz, 1e-9), 2.0 * max_lag_s);
 }
 /// A kick's response is read for this many settle limits after it (PreparedProfile::dense_until_s):
-/// the optimiser's shortfall for settling (KickShortfall) is the same for any settling time past
-/// twice the limit as for none.
+/// the optimiser's shortfall for settling (KickShortfall) and the Monte Carlo's margin (KickMargin)
+/// are the same for any settling time past twice the limit as for none.
 inline constexpr double kKickReadLimits = 2.0;
 
 /// The response of a reading to a disturbance at `t_event` while the true speed holds: the

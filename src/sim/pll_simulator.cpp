@@ -212,7 +212,8 @@ void PllRun::SkipFallingEdges() {
 void PllRun::OnSample(double t_sample) {
   ++result_.events;
   if (sample_index_ == dense_index_) result_.dense_begin = result_.samples.size();
-  if (sample_index_ == dense_end_index_ && dense_end_index_ > dense_index_) result_.dense_end = result_.samples.size();
+  // An empty stretch (dense_until_s at or before dense_from_s) ends where it begins.
+  if (sample_index_ == dense_end_index_) result_.dense_end = result_.samples.size();
   const LoopFilterModel::Vector xs = seg_.State(t_sample - t_seg_);
   PllSample s;
   s.t = t_sample;

@@ -320,7 +320,7 @@ SmallSignalRun SmallSignalPllModel::Run(const MotorTrajectory& motion, double si
       kicked = true;
     }
     if (instants[j] == dense_index) r.dense_begin = r.samples.size();
-    if (instants[j] == dense_end_index && dense_end_index > dense_index) r.dense_end = r.samples.size();
+    if (instants[j] == dense_end_index) r.dense_end = r.samples.size();
     const double phi = x(0);
     if (t >= o.count_slips_from_s && !runaway) {
       if (!counting) {

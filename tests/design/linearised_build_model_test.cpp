@@ -135,6 +135,17 @@ TEST_CASE("requirement margin: the kick's term and the smooth terms, a hand calc
   CHECK(KickMargin(spec, kick.ringing) == Approx(0.25));
   kick.ringing.settle_s = 0.18;  // 1 − 0.18/0.2 = 0.1: settling binds
   CHECK(KickMargin(spec, kick.ringing) == Approx(0.1));
+  // Past twice the limit a settling time counts as never (the kick is read only that far):
+  // 1 − 0.5/0.2 = −1.5 is held at −1, the margin of a kick that never settles.
+  kick.ringing.peak_m_s = 0.02;  // far from harmless: 1 − 0.02/0.005 = −3
+  kick.ringing.settle_s = 0.5;
+  CHECK(KickMargin(spec, kick.ringing) == Approx(-1.0));
+  kick.ringing.settle_s = -1.0;
+  CHECK(KickMargin(spec, kick.ringing) == Approx(-1.0));
+  kick.ringing.settle_s = 0.3;  // 1 − 0.3/0.2 = −0.5, within twice the limit: as it was
+  CHECK(KickMargin(spec, kick.ringing) == Approx(-0.5));
+  kick.ringing.peak_m_s = 0.0075;
+  kick.ringing.settle_s = 0.18;
   kick.ringing.peak_m_s = 0.002;  // harmless, 1 − 0.002/0.005 = 0.6, whatever the ringing
   kick.ringing.damping = 0.05;
   CHECK(KickMargin(spec, kick.ringing) == Approx(0.6));

@@ -155,6 +155,14 @@ TEST_CASE("A dense stretch that ends before the run's end reads the ADC's instan
       REQUIRE(cut.samples[k].t == dense.samples[instant].t);
       CHECK(cut.samples[k].vco_in == Approx(dense.samples[instant].vco_in).margin(1e-9));
     }
+    // An empty stretch (its end at or before its start) ends where it begins: the ADC's instants alone.
+    for (double until : {0.5, 0.7499}) {
+      o.dense_until_s = until;
+      const PllRunResult empty = run.Run();
+      CHECK(empty.samples.size() == 1501);
+      CHECK(empty.dense_begin == 750);
+      CHECK(empty.dense_end == 750);
+    }
     // Without an end the stretch runs to the last sample, as before.
     o.dense_until_s = std::numeric_limits<double>::infinity();
     const PllRunResult open = run.Run();

@@ -110,7 +110,8 @@ TEST_CASE("A kick's runs are read densely only around the kick, on both models, 
   REQUIRE(small);
   for (const Experiment::Run* r : {&exact, &*small}) {
     // The score's record is the ADC's instants; the dense runs end their stretch at dense_until_s.
-    CHECK(r->pll.samples.size() == q.t.size());
+    REQUIRE(r->pll.samples.size() == q.t.size());
+    for (size_t j = 0; j < q.t.size(); ++j) REQUIRE(r->pll.samples[j].t == Approx(q.t[j]).margin(1e-12));
     const PllRunResult& k = r->kicked_dense;
     REQUIRE(k.dense_end < k.samples.size());
     // The first ADC instant at or after dense_until_s ends the stretch.
@@ -120,8 +121,42 @@ TEST_CASE("A kick's runs are read densely only around the kick, on both models, 
     CHECK(k.samples[k.dense_end + 1].t - k.samples[k.dense_end].t == Approx(ts));
     CHECK(k.samples[k.dense_end - 1].t - k.samples[k.dense_end - 2].t == Approx(ts / q.dense));
     CHECK(k.samples.size() == r->plain_dense.samples.size());
-    CHECK(k.samples.size() < q.t.size() + static_cast<size_t>(q.dense) * static_cast<size_t>(q.dense_instants));
+    // Every ADC instant, and dense − 1 more in each ADC period of the stretch.
+    CHECK(static_cast<double>(k.samples.size()) == q.t.size() + (q.dense - 1) * q.dense_instants);
   }
+  // The work the scheduler and the Monte Carlo count: two runs of the edges from the start, the
+  // ADC's instants and the stretch's extra samples.
+  const double start = a.ex.RunStartS(a.circuit, i);
+  const auto first = std::lower_bound(q.edges.begin(), q.edges.end(), start,
+                                      [](const EncoderEdge& e, double t) { return e.t < t; });
+  const double edges = static_cast<double>(q.edges.end() - first);
+  CHECK(ExpectedRunWork(q, start) ==
+        Approx(2.0 * (edges + static_cast<double>(q.t.size()) + (q.dense - 1) * q.dense_instants)));
+  // The model cut at dense_until_s reads what it reads run densely to the end, at every instant
+  // both have (its step back to the ADC's stride is the same map as `dense` dense steps).
+  PllCircuit dense = a.circuit;
+  dense.adc.sample_rate = Hertz(a.circuit.adc.sample_rate.value() * q.dense);
+  const SmallSignalPllModel model(dense, a.ex.sig_duty());
+  PllRunOptions o;
+  o.t_end = Second(q.t_end);
+  o.initial_frequency_hz = q.initial_frequency_hz;
+  o.sparse_stride = q.dense;
+  o.dense_from_s = q.dense_from_s;
+  o.dense_until_s = q.dense_until_s;
+  const double cpm = EncoderModel::FromSpec(a.loaded.spec, 1).SigCyclesPerMetre();
+  const SmallSignalRun cut = model.Run(q.motion, cpm, o, q.kick_s, q.kick_cycles, q.score_from_s, &q.disc_noise);
+  o.dense_until_s = std::numeric_limits<double>::infinity();
+  const SmallSignalRun whole = model.Run(q.motion, cpm, o, q.kick_s, q.kick_cycles, q.score_from_s, &q.disc_noise);
+  REQUIRE(cut.pll.samples.size() < whole.pll.samples.size());
+  size_t w = 0, shared = 0;
+  for (const PllSample& s : cut.pll.samples) {
+    while (w < whole.pll.samples.size() && whole.pll.samples[w].t < s.t - 1e-12) ++w;
+    REQUIRE(w < whole.pll.samples.size());
+    REQUIRE(whole.pll.samples[w].t == Approx(s.t).margin(1e-12));
+    CHECK(s.vco_in == Approx(whole.pll.samples[w].vco_in).epsilon(1e-9));
+    ++shared;
+  }
+  CHECK(shared == cut.pll.samples.size());
   CHECK(exact.kicked_dense.samples.size() == small->kicked_dense.samples.size());
   // The model's ringing is not the exact run's (bench/fidelity_bench section 2): the kick is
   // never scored on it, however cheap its run.
