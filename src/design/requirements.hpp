@@ -29,8 +29,9 @@ bool MeetsRequirements(const Spec& spec, const std::vector<ProfileScore>& scores
 /// MeetsRequirements (up to the boundaries' equality).
 double RequirementMargin(const Spec& spec, const std::vector<ProfileScore>& scores);
 /// RequirementMargin's kick term: max(1 − peak/(¼ max_error), min(damping/0.2 − 1,
-/// max(−1, 1 − settling/limit))) (−1 for a kick that never settles); 1 for a run without a kick. Not smooth in the parts: the damping and the
-/// settling time jump where a swing crosses the measure's thresholds.
+/// max(−1, 1 − settling/limit))) (−1 for a kick that never settles); 1 for a run without a kick.
+/// Not smooth in the parts: the damping and the settling time jump where a swing crosses the
+/// measure's thresholds.
 double KickMargin(const Spec& spec, const Ringing& ringing);
 /// RequirementMargin without the kick terms: every RMSE, lag and ADC term (the kick profile's
 /// too); −1 for a run out of lock. RequirementMargin = min(this, every profile's KickMargin).

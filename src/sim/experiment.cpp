@@ -299,7 +299,8 @@ bool Experiment::SmallSignalPays(const PllCircuit& circuit, size_t i) const {
   // model's ringing is not the exact run's (bench/fidelity_bench section 2, damping exact/model:
   // Pioneer 1.00/0.43, hobby kit 0.40/0.22, fast AMR 0.49/0.36), and a global stage that read it
   // there chose worse parts (the Pioneer +7.5 %) or fell back (the two-channel kit: 18x apart at
-  // its optimum). The kick stays exact, as the work budget counts it.
+  // its optimum; a one-off fidelity_bench run with the kick let onto the model, README "Stop
+  // 30"). The kick stays exact, as the work budget counts it.
   if (q.kick_s >= 0) return false;
   // A sample costs about an exact event, a grid point about kSmallSignalGridPointWork.
   const double span = std::log(std::max(q.sig_max_hz, 1e-6) / std::max(q.sig_min_hz, 1e-6));
