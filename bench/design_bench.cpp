@@ -4,7 +4,7 @@
 // stage, plus the rendering of the files it writes (report, plots, feasibility maps, BOM, netlist,
 // KiCad files); ratios and targets are on the sum, what the user waits for, with the work budget's
 // estimate beside it:
-//   1. the sample robots;
+//   1. the sample robots, and issue 12's 42 kHz example (the fast AMR behind 20:1 on 0.15 m wheels);
 //   2. a family derived from the Pioneer 2-DX with the encoder's top frequency f_emax stepped
 //      log-evenly from 10 Hz to 200 kHz (holes = f_emax·π·d/(g·v_max); the motor's bandwidth
 //      capped at f_emin/5 so that the window stays open), with each design's ratio to the
@@ -152,6 +152,27 @@ int main(int argc, char** argv) {
                t.Command() / base, estimate_of(spec), Stages(t.result.times), f.model, f.exact_builds,
                f.kick_exact_builds > 0 ? fmt::format(", {} kicks exact", f.kick_exact_builds) : "", f.bound,
                100 * t.result.tolerance.yield);
+  }
+  {
+    // Issue 12's own example, which did not finish in 120 s when it was filed: a 500-line encoder
+    // behind a 20:1 gearbox on a 0.15 m wheel, 42 kHz at 2 m/s (the fast AMR's spec otherwise).
+    LoadedSpec loaded = LoadSpec(dir + "/designs/fast-amr-500line.json");
+    loaded.json["wheel"]["diameter_m"] = 0.15;
+    loaded.json["encoder"]["turns_per_wheel_turn"] = 20.0;
+    const Spec spec = ParseSpecDocument(loaded.json, "issue-12-example");
+    const double estimate = estimate_of(spec);
+    if (estimate > kWorkBudgetS) {
+      fmt::print("{:<20} {:>6.0f} Hz refused by the work budget ({:.0f} s estimated)\n", "issue-12 example",
+                 ComputeFrequencyWindow(spec).f_emax.value(), estimate);
+    } else {
+      const Timed t = Design(spec, "issue-12-example", 1, {}, &loaded.json);
+      const MonteCarloFidelity& f = t.result.tolerance.fidelity;
+      fmt::print("{:<20} {:>6.0f} Hz {:>7.2f} {:>6.2f} {:>8.2f} {:>6.2f}x {:>7.1f} s  {}; {} ({} exact builds), "
+                 "yield {:.1f} %, {}\n",
+                 "issue-12 example", ComputeFrequencyWindow(spec).f_emax.value(), t.seconds, t.files_s, t.Command(),
+                 t.Command() / base, estimate, Stages(t.result.times), f.model, f.exact_builds,
+                 100 * t.result.tolerance.yield, t.result.meets_spec ? "meets its spec" : "FAILS its spec");
+    }
   }
   fmt::print("Pioneer target <= 1.5 s: command {:.2f} s (design {:.2f} s), {}\n\n", base, pioneer.seconds,
              base <= 1.5 ? "met" : "MISSED");

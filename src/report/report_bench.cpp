@@ -9,6 +9,8 @@
 #include "design/requirements.hpp"
 #include "design/standstill.hpp"
 #include "design/vco_range.hpp"
+#include "sim/experiment.hpp"
+#include "sim/metrics.hpp"
 #include "units/engineering_notation.hpp"
 
 namespace tachopll {
@@ -391,10 +393,17 @@ std::string LowSpeedSection(const DesignResult& r) {
         "{:.4f} m/s at most, settles in {} and swings with an effective damping ratio of {:.2f} ({}). This is the "
         "large-signal response of the sampled loop where PC2 acts least often, which the linear ζ {:.2f} of the "
         "circuit section does not describe. Requirement: harmless below a quarter of max_error_m_s ({:.4f} m/s), "
-        "otherwise ζ ≥ {:g} and settling within {:g} SIG periods or 2 × max_lag_s.\n\n",
+        "otherwise ζ ≥ {:g} and settling within {:g} SIG periods or 2 × max_lag_s ({} here). The response is read "
+        "for {} after the kick (at most {}: {:g} settle limits plus the kick's shift and two SIG periods; less where "
+        "the run ends sooner): a swing that begins later is not seen, and a reading still outside its band by then "
+        "counts as never settling, as the requirement counts settling past twice its limit.\n\n",
         s.motion.min_speed.value(), k.peak_m_s, k.settle_s >= 0 ? fmt::format("{:.3f} s", k.settle_s) : "never",
         k.damping, harmless ? "harmless" : (KickOk(s, k) ? "met" : "NOT met"), r.chosen.loop.damping_ratio,
-        0.25 * s.requirements.max_error.value(), kMinKickDamping, kMaxKickSettleCycles);
+        0.25 * s.requirements.max_error.value(), kMinKickDamping, kMaxKickSettleCycles,
+        fmt::format("{:.3f} s", KickSettleLimitS(k.input_hz, s.requirements.max_lag.value())),
+        fmt::format("{:.3f} s", k.read_s),
+        fmt::format("{:.3f} s", KickDenseSpan(0.0, kKickCycles, k.input_hz, s.requirements.max_lag.value()).until_s),
+        kKickReadLimits);
   }
   return md;
 }

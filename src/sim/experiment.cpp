@@ -355,8 +355,10 @@ Ringing Experiment::KickRinging(const PllRunResult& kicked, const PllRunResult& 
     measured.push_back(reading[k]);
     reference.push_back(plain[j] + (at - static_cast<double>(j)) * (plain[j + 1] - plain[j]));
   }
-  return ComputeRinging(times, measured, reference, q.kick_s, std::max(q.initial_frequency_hz, 1e-9),
-                        0.25 * spec_.requirements.max_error.value());
+  Ringing out = ComputeRinging(times, measured, reference, q.kick_s, std::max(q.initial_frequency_hz, 1e-9),
+                                0.25 * spec_.requirements.max_error.value());
+  if (!times.empty()) out.read_s = std::max(0.0, times.back() - q.kick_s);
+  return out;
 }
 
 ProfileScore Experiment::Score(const PllRunResult& r, size_t i) const {

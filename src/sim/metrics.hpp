@@ -37,6 +37,8 @@ struct Ringing {
   double damping{1.0};     ///< effective ζ from the log decrement of successive same-sign peaks
                            ///< (1 when the response does not oscillate)
   double input_hz{0.0};    ///< the input's frequency during the hold
+  double read_s{0.0};      ///< how long after the disturbance the response was read (s): to its
+                           ///< dense stretch's end (KickDenseSpan) or the run's, whichever is sooner
   bool kicked{false};      ///< a disturbance was measured (a kick profile)
 };
 

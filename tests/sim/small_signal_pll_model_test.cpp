@@ -124,6 +124,13 @@ TEST_CASE("A kick's runs are read densely only around the kick, on both models, 
     // Every ADC instant, and dense − 1 more in each ADC period of the stretch.
     CHECK(static_cast<double>(k.samples.size()) == q.t.size() + (q.dense - 1) * q.dense_instants);
   }
+  // The response is read to the stretch's end less the kick's shift (its unkicked reference at
+  // t + shift must lie in the stretch, which ends at the ADC instant on or after dense_until_s),
+  // so the report's read time is that, to an ADC period.
+  const double adc_period = 1.0 / a.loaded.spec.adc.sample_rate.value();
+  CHECK(exact.score.ringing.read_s <= q.dense_until_s - q.kick_s - q.KickShiftS() + adc_period);
+  CHECK(exact.score.ringing.read_s >= q.dense_until_s - q.kick_s - q.KickShiftS() - adc_period);
+  CHECK(exact.score.ringing.read_s < q.t_end - q.kick_s);
   // The work the scheduler and the Monte Carlo count: two runs of the edges from the start, the
   // ADC's instants and the stretch's extra samples.
   const double start = a.ex.RunStartS(a.circuit, i);
