@@ -395,8 +395,8 @@ std::string LowSpeedSection(const DesignResult& r) {
         "circuit section does not describe. Requirement: harmless below a quarter of max_error_m_s ({:.4f} m/s), "
         "otherwise ζ ≥ {:g} and settling within {:g} SIG periods or 2 × max_lag_s ({} here). The response is read "
         "for {} after the kick (at most {}: {:g} settle limits plus the kick's shift and two SIG periods; less where "
-        "the run ends sooner): a swing that begins later is not seen, and a reading still outside its band by then "
-        "counts as never settling, as the requirement counts settling past twice its limit.\n\n",
+        "the run ends sooner). A swing that begins later is not seen. A reading still outside its band then counts "
+        "as never settling, as any settling past twice the limit does for the optimiser and the Monte Carlo.\n\n",
         s.motion.min_speed.value(), k.peak_m_s, k.settle_s >= 0 ? fmt::format("{:.3f} s", k.settle_s) : "never",
         k.damping, harmless ? "harmless" : (KickOk(s, k) ? "met" : "NOT met"), r.chosen.loop.damping_ratio,
         0.25 * s.requirements.max_error.value(), kMinKickDamping, kMaxKickSettleCycles,
