@@ -37,17 +37,6 @@ bool SameDesign(const Spec& spec, const CircuitDesign& a, const CircuitDesign& b
          a.rs.value() == b.rs.value() && a.vdd.value() == b.vdd.value();
 }
 
-// How far a snapped set lies from the continuous optimum: Σ |ln(value/ideal)| over its parts.
-double LogDistance(const Spec& spec, const CircuitDesign& set, const CircuitDesign& ideal) {
-  const std::vector<Component> ideal_parts = ideal.Components(spec);
-  double d = 0.0;
-  for (const Component& p : set.Components(spec)) {
-    for (const Component& q : ideal_parts) {
-      if (q.ref == p.ref && p.value > 0 && q.value > 0) d += std::abs(std::log(p.value / q.value));
-    }
-  }
-  return d;
-}
 
 // The cost a set has to come below to be kept: the kKeepSets-th lowest of the fully scored sets
 // of distinct parts (infinite while there are fewer).
@@ -67,6 +56,23 @@ double KeepBound(const Spec& spec, const std::vector<CircuitDesign>& sets, const
 }
 
 }  // namespace
+
+double LogDistance(const Spec& spec, const CircuitDesign& set, const CircuitDesign& ideal) {
+  const std::vector<Component> ideal_parts = ideal.Components(spec);
+  double d = 0.0;
+  for (const Component& p : set.Components(spec)) {
+    for (const Component& q : ideal_parts) {
+      if (q.ref == p.ref && p.value > 0 && q.value > 0) d += std::abs(std::log(p.value / q.value));
+    }
+  }
+  return d;
+}
+
+bool BeatsWinner(double cost, double distance, double best_cost, double best_distance) {
+  // A tie is decided by the parts, not by the last bits of the two costs (kCostTie).
+  if (std::isfinite(best_cost) && std::abs(cost - best_cost) <= kCostTie * best_cost) return distance < best_distance;
+  return cost < best_cost;
+}
 
 NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vector<CircuitDesign>& sets,
                                         const CircuitDesign& ideal, int threads) {
@@ -305,12 +311,14 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   }
   // The winner and the pool: sets whose cost is exact (the screened-only ones are not offered as
   // alternatives, their cost being the averaged model's).
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), best_distance = 0.0;
   for (size_t i = 0; i < n; ++i) {
     if (std::isnan(exact[i])) continue;
     pool.push_back({sets[i], exact[i]});
-    if (exact[i] < best) {
+    const double distance = LogDistance(c.spec, sets[i], cand.ideal);
+    if (BeatsWinner(exact[i], distance, best, best_distance)) {
       best = exact[i];
+      best_distance = distance;
       cand.snapped = sets[i];
       cand.scores = scores[i];
       fid.winner_rel_difference = std::abs(exact[i] - screened[i]) / std::max(exact[i], 1e-12);

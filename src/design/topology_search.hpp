@@ -44,6 +44,22 @@ inline constexpr int kSearchFinalists = 8;
 /// neighbourhood is scored exactly.
 inline constexpr double kSearchFidelityBound = 0.25;
 
+/// Two E-series sets whose exact costs differ by less than this (relative) tie, and the one
+/// nearer the continuous optimum wins (BeatsWinner). An R1 trimmer makes such ties: R1 240 k
+/// with C1 18 n and R1 200 k with C1 22 n are the same loop once trimmed, their costs differ by
+/// rounding alone, and a change of 1e-13 s in the encoder's edge times flipped three samples'
+/// choice between such sets (stop 31).
+inline constexpr double kCostTie = 1e-9;
+
+/// How far a snapped set lies from the continuous optimum `ideal`: Σ |ln(value/ideal value)| over
+/// the parts both have (dimensionless).
+double LogDistance(const Spec& spec, const CircuitDesign& set, const CircuitDesign& ideal);
+
+/// Whether a set of exact `cost` at LogDistance `distance` beats the best set so far: a cost
+/// lower by more than kCostTie (relative), or one within it at a smaller distance. The first set
+/// beats an infinite best_cost.
+bool BeatsWinner(double cost, double distance, double best_cost, double best_distance);
+
 /// The exact scores of an E-series neighbourhood (ScreenNeighbourhood), per set.
 struct NeighbourhoodScores {
   std::vector<double> cost;                       ///< DesignCost's value; NaN where pruned

@@ -17,12 +17,13 @@ double DPoly(const std::array<double, 6>& c, double x) {
 }
 
 // The τ in [a, b] where the monotonic polynomial reaches `level` (Newton, kept in the bracket,
-// bisection when Newton leaves it; to 1e-13 s).
-double Solve(const std::array<double, 6>& c, double level, double a, double b) {
-  double fa = Poly(c, a) - level;
+// bisection when Newton leaves it; to 1e-13 s). poly_a and poly_b are Poly(c, a) and Poly(c, b),
+// the piece's ends, which every level crossed in the piece shares (computed once per piece).
+double Solve(const std::array<double, 6>& c, double level, double a, double b, double poly_a, double poly_b) {
+  double fa = poly_a - level;
   // The first guess on the chord: a 1 ms piece is nearly linear (the chord's error is of order the
   // curvature times the piece's length squared), so Newton needs fewer steps than from the midpoint.
-  const double fb = Poly(c, b) - level;
+  const double fb = poly_b - level;
   double x = fb != fa ? a + (b - a) * (fa / (fa - fb)) : 0.5 * (a + b);
   if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int i = 0; i < 100; ++i) {
@@ -35,7 +36,11 @@ double Solve(const std::array<double, 6>& c, double level, double a, double b) {
     }
     const double d = DPoly(c, x);
     double next = d != 0.0 ? x - f / d : 0.5 * (a + b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    // The bracket is closed: a step onto its end is kept. Where Newton had landed on the root, the
+    // bracket's end moved there (b = x, f = 0) and the next step stays on it; an open bracket
+    // turned that step into a bisection, and the solve then halved its way to the root in ~30
+    // steps (13 a solve on average at the 16.8 kHz sweep point, against 2 to 3 now).
+    if (!(next >= a && next <= b)) next = 0.5 * (a + b);
     if (std::abs(next - x) < 1e-13 || b - a < 1e-13) return next;
     x = next;
   }
@@ -167,7 +172,8 @@ struct Levels {
 void PieceEdges(const Levels& levels, const std::array<double, 6>& c, double ta, double xa, double xb, double k,
                 std::vector<std::pair<double, bool>>& found) {
   found.clear();
-  const double pa = Poly(c, xa) * k, pb = Poly(c, xb) * k;
+  const double poly_a = Poly(c, xa), poly_b = Poly(c, xb);
+  const double pa = poly_a * k, pb = poly_b * k;
   if (pa == pb) return;
   const bool forward = pb > pa;
   const double plo = std::min(pa, pb), phi = std::max(pa, pb);
@@ -184,7 +190,7 @@ void PieceEdges(const Levels& levels, const std::array<double, 6>& c, double ta,
     if (!in) continue;
     // Moving backwards, a rising-level crossing closes the hole: a falling edge.
     const bool rising = forward ? Levels::Rising(idx) : !Levels::Rising(idx);
-    found.emplace_back(ta + Solve(c, level / k, xa, xb), rising);
+    found.emplace_back(ta + Solve(c, level / k, xa, xb, poly_a, poly_b), rising);
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }

@@ -453,6 +453,28 @@ TEST_CASE("DesignCost has the same bits and scores on 1 to 3 threads (its runs s
   CHECK(DesignCost(p.c, other, nullptr, RunFidelity::kExact, nullptr, 2) != one);
 }
 
+TEST_CASE("a tie of E-series costs goes to the set nearer the optimum, not to the costs' last bits") {
+  // BeatsWinner: costs 1e-12 apart (relative) tie, so the nearer set wins either way round; 1e-6
+  // apart they do not, and the cheaper wins however far it lies. The first set beats no set.
+  const double c = 0.009009317521;
+  CHECK(BeatsWinner(c * (1 + 1e-12), 0.1, c, 0.2));
+  CHECK_FALSE(BeatsWinner(c * (1 - 1e-12), 0.2, c, 0.1));
+  CHECK_FALSE(BeatsWinner(c * (1 + 1e-6), 0.1, c, 0.2));
+  CHECK(BeatsWinner(c * (1 - 1e-6), 0.9, c, 0.1));
+  CHECK(BeatsWinner(c, 5.0, std::numeric_limits<double>::infinity(), 0.0));
+  // The Pioneer's trimmed R1: 240 k with 18 n and 200 k with 22 n are one loop once trimmed;
+  // LogDistance tells them apart by how far each part was rounded from the optimum.
+  CircuitDesign ideal = Pioneer().chosen.ideal, a = Pioneer().chosen.snapped, b = a;
+  a.vco.r1 = Ohm(240e3);
+  a.vco.c1 = Farad(18e-9);
+  b.vco.r1 = Ohm(200e3);
+  b.vco.c1 = Farad(22e-9);
+  ideal.vco.r1 = Ohm(205e3);
+  ideal.vco.c1 = Farad(21e-9);
+  const Spec& spec = Pioneer().check.spec;
+  CHECK(LogDistance(spec, b, ideal) < LogDistance(spec, a, ideal));
+}
+
 TEST_CASE("the E-series screen prunes only sets that cannot be chosen: the winner and the best four are full scoring's") {
   // OptimiseTopology scores its neighbourhood nearest the optimum first and stops on a set once
   // it cannot be the winner or one of the three alternatives (and scores twins once). Scoring
@@ -469,7 +491,14 @@ TEST_CASE("the E-series screen prunes only sets that cannot be chosen: the winne
   REQUIRE(sets.size() > 8);
   std::vector<double> full(sets.size());
   for (size_t i = 0; i < sets.size(); ++i) full[i] = DesignCost(p.c, sets[i], nullptr);
-  const size_t winner = static_cast<size_t>(std::min_element(full.begin(), full.end()) - full.begin());
+  // The winner of full scoring: the lowest cost, a tie (kCostTie) to the set nearer the optimum.
+  size_t winner = 0;
+  for (size_t i = 1; i < sets.size(); ++i) {
+    if (BeatsWinner(full[i], LogDistance(p.s, sets[i], cand.ideal), full[winner],
+                    LogDistance(p.s, sets[winner], cand.ideal))) {
+      winner = i;
+    }
+  }
   CHECK(cand.cost == full[winner]);
   CHECK(cand.snapped.SameParts(sets[winner], p.s));
   CHECK(cand.fidelity.pruned_sets > 0);            // the screen did prune here ...
