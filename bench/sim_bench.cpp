@@ -9,11 +9,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "design/designer.hpp"
 #include "report/spice_netlist.hpp"
+#include "sim/encoder.hpp"
+#include "sim/experiment.hpp"
 #include "sim/heap_tuning.hpp"
 #include "sim/motor_response.hpp"
 #include "sim/pll_simulator.hpp"
 #include "spec/spec_json.hpp"
+#include "window/frequency_window.hpp"
 
 using namespace tachopll;
 using Clock = std::chrono::steady_clock;
@@ -100,6 +104,33 @@ int main(int argc, char** argv) {
     fmt::print("  {:.2f} M events/s, {:.0f} simulated s per wall s\n\n", r.events / wall / 1e6,
                simulated / wall);
     if (pioneer_seconds == 0) pioneer_seconds = wall;
+  }
+
+  // The encoder's edges on a new disc (EncoderModel::SigEdges, as each exact Monte Carlo build and
+  // the disc sweep draw them): the design profiles of the Pioneer with 6109 holes (design_bench's
+  // 16.8 kHz sweep point, 20 s profiles), best of 5. Stop 31 closed the edge solve's bracket:
+  // 139 -> 37 ns an edge on a one-off driver.
+  {
+    LoadedSpec loaded = LoadSpec(source_dir + "/designs/pioneer-2dx.json");
+    loaded.spec.encoder.holes = 6109;
+    const Spec& spec = loaded.spec;
+    const Experiment ex(spec, DesignProfiles(spec, ComputeFrequencyWindow(spec)), 42);
+    double best = 1e9;
+    size_t edges = 0;
+    for (int r = 0; r < 5; ++r) {
+      const auto t0 = Clock::now();
+      edges = 0;
+      for (size_t i = 0; i < ex.size(); ++i) {
+        const PreparedProfile& q = ex.at(i);
+        edges += EncoderModel::FromSpec(spec, 1000 + static_cast<std::uint64_t>(r))
+                     .SigEdges(q.motion, Second(q.t_begin), q.motion.end())
+                     .size();
+      }
+      best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    fmt::print("Encoder edges on a new disc (the Pioneer at 6109 holes, 16.8 kHz: its design profiles)\n"
+               "  {} edges in {:.1f} ms, {:.1f} ns an edge\n\n",
+               edges, best * 1e3, 1e9 * best / static_cast<double>(edges));
   }
 
   // ngspice on the Pioneer case, same edges, at its converged step.

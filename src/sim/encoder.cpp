@@ -38,8 +38,8 @@ double Solve(const std::array<double, 6>& c, double level, double a, double b, d
     double next = d != 0.0 ? x - f / d : 0.5 * (a + b);
     // The bracket is closed: a step onto its end is kept. Where Newton had landed on the root, the
     // bracket's end moved there (b = x, f = 0) and the next step stays on it; an open bracket
-    // turned that step into a bisection, and the solve then halved its way to the root in ~30
-    // steps (13 a solve on average at the 16.8 kHz sweep point, against 2 to 3 now).
+    // turned that step into a bisection, and the solve then halved its way to the root in 10 to
+    // 30 steps (13 a solve on average at the 16.8 kHz sweep point, against 1.9 now).
     if (!(next >= a && next <= b)) next = 0.5 * (a + b);
     if (std::abs(next - x) < 1e-13 || b - a < 1e-13) return next;
     x = next;
