@@ -114,7 +114,7 @@ std::optional<double> BoundedDesignCost(const DesignContext& c, const CircuitDes
   // summation.
   const double n = static_cast<double>(todo.size());
   double lower = AddConstraintCost(c, d, 0.0);
-  const double limit = prune_above * (1.0 + 1e-9);
+  const double limit = prune_above * (1.0 + kCostTie);
   std::vector<ProfileScore> scored(todo.size());
   std::vector<double> terms(todo.size(), 0.0);
   for (size_t k : order) {

@@ -26,11 +26,18 @@ struct CostRuns {
 double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<ProfileScore>* scores_out,
                   RunFidelity fidelity = RunFidelity::kExact, CostRuns* runs = nullptr, int threads = 1);
 
+/// Two costs within this of each other (relative) are a tie: no choice between designs rests on
+/// their difference, which rounding alone can make. An R1 trimmer makes such ties (R1 240 k with
+/// C1 18 n and R1 200 k with C1 22 n are the same loop once trimmed), and a change of 1e-13 s in
+/// the encoder's edge times flipped four samples' choice between such sets (stop 31).
+/// BoundedDesignCost's pruning margin is the same, so a set that ties the best is never pruned.
+inline constexpr double kCostTie = 1e-9;
+
 /// DesignCost on the exact simulator, stopped as soon as the cost is certain to exceed
 /// `prune_above`: every term is ≥ 0, so constraints' cost + (Σ terms of the runs scored so
 /// far)/(number of runs) is a lower bound of the cost. The runs are scored in decreasing
 /// `priority` (one entry per run in DesignCost's order; any other size: that order). Returns
-/// nullopt once the bound passed `prune_above` (a set that cannot win), else exactly
+/// nullopt once the bound passed `prune_above` × (1 + kCostTie) (a set that cannot win), else exactly
 /// DesignCost's value (the same sum in the same order), the nominal scores in `scores_out` and
 /// each run's term of Evaluator::Cost in `terms_out` (DesignCost's order). `runs` counts the
 /// runs made.

@@ -1,6 +1,9 @@
 #include "design/selection.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "design/objective.hpp"
 
 namespace tachopll {
 
@@ -10,7 +13,9 @@ Selection PickWinner(const Spec& spec, std::vector<Candidate>& candidates, const
             [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   Selection s;
   s.chosen = candidates.front();
-  if (hand.cost < s.chosen.cost) {
+  // The datasheet procedure's design is kept only where it is better by more than a tie
+  // (kCostTie): not on the last bits of two equal costs.
+  if (hand.cost < s.chosen.cost - kCostTie * std::abs(s.chosen.cost)) {
     s.chosen = hand;
     s.hand_kept = true;
   }

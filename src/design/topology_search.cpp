@@ -68,10 +68,20 @@ double LogDistance(const Spec& spec, const CircuitDesign& set, const CircuitDesi
   return d;
 }
 
-bool BeatsWinner(double cost, double distance, double best_cost, double best_distance) {
-  // A tie is decided by the parts, not by the last bits of the two costs (kCostTie).
-  if (std::isfinite(best_cost) && std::abs(cost - best_cost) <= kCostTie * best_cost) return distance < best_distance;
-  return cost < best_cost;
+size_t WinnerOf(const std::vector<double>& cost, const std::vector<double>& distance) {
+  const size_t n = cost.size();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double x : cost) {
+    if (std::isfinite(x)) lowest = std::min(lowest, x);
+  }
+  size_t winner = n;
+  if (!std::isfinite(lowest)) return winner;
+  // A tie is decided by the parts, not by the last bits of the costs (kCostTie).
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(cost[i]) || cost[i] > lowest + kCostTie * std::abs(lowest)) continue;
+    if (winner == n || distance[i] < distance[winner]) winner = i;
+  }
+  return winner;
 }
 
 NeighbourhoodScores ScreenNeighbourhood(const DesignContext& c, const std::vector<CircuitDesign>& sets,
@@ -311,18 +321,18 @@ Candidate OptimiseTopology(const DesignContext& c, Topology t, const SearchBudge
   }
   // The winner and the pool: sets whose cost is exact (the screened-only ones are not offered as
   // alternatives, their cost being the averaged model's).
-  double best = std::numeric_limits<double>::infinity(), best_distance = 0.0;
+  std::vector<double> distance(n);
   for (size_t i = 0; i < n; ++i) {
     if (std::isnan(exact[i])) continue;
     pool.push_back({sets[i], exact[i]});
-    const double distance = LogDistance(c.spec, sets[i], cand.ideal);
-    if (BeatsWinner(exact[i], distance, best, best_distance)) {
-      best = exact[i];
-      best_distance = distance;
-      cand.snapped = sets[i];
-      cand.scores = scores[i];
-      fid.winner_rel_difference = std::abs(exact[i] - screened[i]) / std::max(exact[i], 1e-12);
-    }
+    distance[i] = LogDistance(c.spec, sets[i], cand.ideal);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  if (const size_t w = WinnerOf(exact, distance); w < n) {
+    best = exact[w];
+    cand.snapped = sets[w];
+    cand.scores = scores[w];
+    fid.winner_rel_difference = std::abs(exact[w] - screened[w]) / std::max(exact[w], 1e-12);
   }
   cand.cost = best;
   if (fid.small_signal && std::isfinite(best)) {

@@ -44,21 +44,15 @@ inline constexpr int kSearchFinalists = 8;
 /// neighbourhood is scored exactly.
 inline constexpr double kSearchFidelityBound = 0.25;
 
-/// Two E-series sets whose exact costs differ by less than this (relative) tie, and the one
-/// nearer the continuous optimum wins (BeatsWinner). An R1 trimmer makes such ties: R1 240 k
-/// with C1 18 n and R1 200 k with C1 22 n are the same loop once trimmed, their costs differ by
-/// rounding alone, and a change of 1e-13 s in the encoder's edge times flipped three samples'
-/// choice between such sets (stop 31).
-inline constexpr double kCostTie = 1e-9;
-
 /// How far a snapped set lies from the continuous optimum `ideal`: Σ |ln(value/ideal value)| over
 /// the parts both have (dimensionless).
 double LogDistance(const Spec& spec, const CircuitDesign& set, const CircuitDesign& ideal);
 
-/// Whether a set of exact `cost` at LogDistance `distance` beats the best set so far: a cost
-/// lower by more than kCostTie (relative), or one within it at a smaller distance. The first set
-/// beats an infinite best_cost.
-bool BeatsWinner(double cost, double distance, double best_cost, double best_distance);
+/// The winner of an E-series neighbourhood: of the sets of finite `cost` (NaN: not scored), those
+/// within kCostTie of the lowest tie, and the one of them at the smallest `distance` (LogDistance)
+/// wins, the first on equal distance; in two passes, so that the winner never costs more than the
+/// lowest by over kCostTie whatever the order. `cost.size()` when no cost is finite.
+size_t WinnerOf(const std::vector<double>& cost, const std::vector<double>& distance);
 
 /// The exact scores of an E-series neighbourhood (ScreenNeighbourhood), per set.
 struct NeighbourhoodScores {

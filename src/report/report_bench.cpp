@@ -387,23 +387,27 @@ std::string LowSpeedSection(const DesignResult& r) {
   if (kick != nullptr && kick->ringing.kicked) {
     const Ringing& k = kick->ringing;
     const bool harmless = k.peak_m_s <= 0.25 * s.requirements.max_error.value();
+    const std::string limit = fmt::format("{:.3f} s", KickSettleLimitS(k.input_hz, s.requirements.max_lag.value()));
+    const std::string most =
+        fmt::format("{:.3f} s", KickDenseSpan(0.0, kKickCycles, k.input_hz, s.requirements.max_lag.value()).until_s);
+    const std::string read =
+        k.read_s > 0
+            ? fmt::format("The response is read for {:.3f} s after the kick (at most {}: {:g} settle limits plus the "
+                          "kick's shift and two SIG periods; less where the run ends sooner). A swing that begins "
+                          "later is not seen. A reading still outside its band then counts as never settling, as any "
+                          "settling past twice the limit does for the optimiser and the Monte Carlo.",
+                          k.read_s, most, kKickReadLimits)
+            : std::string("No reading followed the kick before the run ended, so its response was not read.");
     md += fmt::format(
         "A quarter-cycle phase kick of the disc at {} m/s (a bump, a slipping wheel): averaged over one SIG period "
         "(the comparator's ripple removed; the validation table's max abs error includes it) the reading deviates by "
         "{:.4f} m/s at most, settles in {} and swings with an effective damping ratio of {:.2f} ({}). This is the "
         "large-signal response of the sampled loop where PC2 acts least often, which the linear ζ {:.2f} of the "
         "circuit section does not describe. Requirement: harmless below a quarter of max_error_m_s ({:.4f} m/s), "
-        "otherwise ζ ≥ {:g} and settling within {:g} SIG periods or 2 × max_lag_s ({} here). The response is read "
-        "for {} after the kick (at most {}: {:g} settle limits plus the kick's shift and two SIG periods; less where "
-        "the run ends sooner). A swing that begins later is not seen. A reading still outside its band then counts "
-        "as never settling, as any settling past twice the limit does for the optimiser and the Monte Carlo.\n\n",
+        "otherwise ζ ≥ {:g} and settling within the longer of {:g} SIG periods and 2 × max_lag_s ({} here). {}\n\n",
         s.motion.min_speed.value(), k.peak_m_s, k.settle_s >= 0 ? fmt::format("{:.3f} s", k.settle_s) : "never",
         k.damping, harmless ? "harmless" : (KickOk(s, k) ? "met" : "NOT met"), r.chosen.loop.damping_ratio,
-        0.25 * s.requirements.max_error.value(), kMinKickDamping, kMaxKickSettleCycles,
-        fmt::format("{:.3f} s", KickSettleLimitS(k.input_hz, s.requirements.max_lag.value())),
-        fmt::format("{:.3f} s", k.read_s),
-        fmt::format("{:.3f} s", KickDenseSpan(0.0, kKickCycles, k.input_hz, s.requirements.max_lag.value()).until_s),
-        kKickReadLimits);
+        0.25 * s.requirements.max_error.value(), kMinKickDamping, kMaxKickSettleCycles, limit, read);
   }
   return md;
 }

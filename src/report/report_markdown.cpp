@@ -398,7 +398,8 @@ std::string AlternativesSection(const DesignResult& r) {
     md += fmt::format("| {:.5g} | {} | {} |\n", alt.cost, ToString(alt.design.comparator), parts);
   }
   // A trimmed VCO makes R1·C1 splits equivalent: RV1 sets the product at bring-up, so sets that
-  // differ only there score the same and the first found was kept.
+  // differ only there score the same to rounding (a tie, kCostTie) and the one nearer the
+  // continuous optimum was kept (WinnerOf).
   const auto same_but_vco = [&](const CircuitDesign& a) {
     const std::vector<Component> x = a.Components(r.check.spec), y = r.chosen.snapped.Components(r.check.spec);
     if (x.size() != y.size()) return false;
@@ -409,12 +410,12 @@ std::string AlternativesSection(const DesignResult& r) {
     return true;
   };
   const bool equivalent = std::any_of(r.alternatives.begin(), r.alternatives.end(), [&](const Alternative& a) {
-    return a.cost == r.chosen.cost && same_but_vco(a.design);
+    return std::abs(a.cost - r.chosen.cost) <= kCostTie * std::abs(r.chosen.cost) && same_but_vco(a.design);
   });
   if (r.chosen.snapped.trim.present() && equivalent) {
     md += "\nA set of the chosen one's cost that differs only in R1 and C1 is equivalent: RV1 sets the VCO's R1·C1 "
-          "at bring-up, so either split reads the same (of sets of equal cost the search keeps the first it "
-          "generated: C1 rounded down before up).\n";
+          "at bring-up, so either split reads the same (of sets whose costs tie the search keeps the one nearer "
+          "its continuous optimum).\n";
   }
   return md;
 }

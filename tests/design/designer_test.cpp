@@ -454,14 +454,23 @@ TEST_CASE("DesignCost has the same bits and scores on 1 to 3 threads (its runs s
 }
 
 TEST_CASE("a tie of E-series costs goes to the set nearer the optimum, not to the costs' last bits") {
-  // BeatsWinner: costs 1e-12 apart (relative) tie, so the nearer set wins either way round; 1e-6
-  // apart they do not, and the cheaper wins however far it lies. The first set beats no set.
-  const double c = 0.009009317521;
-  CHECK(BeatsWinner(c * (1 + 1e-12), 0.1, c, 0.2));
-  CHECK_FALSE(BeatsWinner(c * (1 - 1e-12), 0.2, c, 0.1));
-  CHECK_FALSE(BeatsWinner(c * (1 + 1e-6), 0.1, c, 0.2));
-  CHECK(BeatsWinner(c * (1 - 1e-6), 0.9, c, 0.1));
-  CHECK(BeatsWinner(c, 5.0, std::numeric_limits<double>::infinity(), 0.0));
+  // WinnerOf: costs 1e-12 apart (relative) tie, so the nearer set wins either way round; 1e-6
+  // apart they do not, and the cheaper wins however far it lies. NaN (not scored) and infinite
+  // costs never win; with no finite cost there is no winner.
+  const double c = 0.009009317521, nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(WinnerOf({c, c * (1 + 1e-12)}, {0.2, 0.1}) == 1);
+  CHECK(WinnerOf({c * (1 + 1e-12), c}, {0.1, 0.2}) == 0);
+  CHECK(WinnerOf({c, c * (1 + 1e-6)}, {0.2, 0.1}) == 0);
+  CHECK(WinnerOf({c * (1 + 1e-6), c}, {0.1, 0.9}) == 1);
+  CHECK(WinnerOf({nan, inf, c}, {0.0, 0.0, 5.0}) == 2);
+  CHECK(WinnerOf({nan, inf}, {0.0, 0.0}) == 2);
+  CHECK(WinnerOf({c, c}, {0.3, 0.3}) == 0);  // equal distance: the first
+  // A chain of near-ties (A, B 0.8e-9 above, C 1.6e-9 above) in either order: the winner is within
+  // kCostTie of the lowest, never C, which a pairwise walk from A through B would reach.
+  const std::vector<double> chain{c, c * (1 + 0.8e-9), c * (1 + 1.6e-9)};
+  CHECK(WinnerOf(chain, {0.3, 0.2, 0.1}) == 1);
+  CHECK(WinnerOf({chain[2], chain[1], chain[0]}, {0.1, 0.2, 0.3}) == 1);
   // The Pioneer's trimmed R1: 240 k with 18 n and 200 k with 22 n are one loop once trimmed;
   // LogDistance tells them apart by how far each part was rounded from the optimum.
   CircuitDesign ideal = Pioneer().chosen.ideal, a = Pioneer().chosen.snapped, b = a;
@@ -492,13 +501,10 @@ TEST_CASE("the E-series screen prunes only sets that cannot be chosen: the winne
   std::vector<double> full(sets.size());
   for (size_t i = 0; i < sets.size(); ++i) full[i] = DesignCost(p.c, sets[i], nullptr);
   // The winner of full scoring: the lowest cost, a tie (kCostTie) to the set nearer the optimum.
-  size_t winner = 0;
-  for (size_t i = 1; i < sets.size(); ++i) {
-    if (BeatsWinner(full[i], LogDistance(p.s, sets[i], cand.ideal), full[winner],
-                    LogDistance(p.s, sets[winner], cand.ideal))) {
-      winner = i;
-    }
-  }
+  std::vector<double> distance(sets.size());
+  for (size_t i = 0; i < sets.size(); ++i) distance[i] = LogDistance(p.s, sets[i], cand.ideal);
+  const size_t winner = WinnerOf(full, distance);
+  REQUIRE(winner < sets.size());
   CHECK(cand.cost == full[winner]);
   CHECK(cand.snapped.SameParts(sets[winner], p.s));
   CHECK(cand.fidelity.pruned_sets > 0);            // the screen did prune here ...
