@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
 
   // The encoder's edges on a new disc (EncoderModel::SigEdges, as each exact Monte Carlo build and
   // the disc sweep draw them): the design profiles of the Pioneer with 6109 holes (design_bench's
-  // 16.8 kHz sweep point, 20 s profiles), best of 5. Stop 31 closed the edge solve's bracket:
-  // 139 -> 37 ns an edge on a one-off driver.
+  // 16.8 kHz sweep point, 20 s profiles), best of 5. Stop 31 closed the edge solve's bracket
+  // (139 -> 37 ns an edge on a one-off driver with its own build flags, before and after).
   {
     LoadedSpec loaded = LoadSpec(source_dir + "/designs/pioneer-2dx.json");
     loaded.spec.encoder.holes = 6109;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -32,6 +33,10 @@ double DesignCost(const DesignContext& c, const CircuitDesign& d, std::vector<Pr
 /// the encoder's edge times flipped four samples' choice between such sets (stop 31).
 /// BoundedDesignCost's pruning margin is the same, so a set that ties the best is never pruned.
 inline constexpr double kCostTie = 1e-9;
+/// Whether `cost` ties `reference`: |cost − reference| ≤ kCostTie · |reference|.
+inline bool CostsTie(double cost, double reference) {
+  return std::abs(cost - reference) <= kCostTie * std::abs(reference);
+}
 
 /// DesignCost on the exact simulator, stopped as soon as the cost is certain to exceed
 /// `prune_above`: every term is ≥ 0, so constraints' cost + (Σ terms of the runs scored so

@@ -1,7 +1,6 @@
 #include "design/selection.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "design/objective.hpp"
 
@@ -15,7 +14,7 @@ Selection PickWinner(const Spec& spec, std::vector<Candidate>& candidates, const
   s.chosen = candidates.front();
   // The datasheet procedure's design is kept only where it is better by more than a tie
   // (kCostTie): not on the last bits of two equal costs.
-  if (hand.cost < s.chosen.cost - kCostTie * std::abs(s.chosen.cost)) {
+  if (hand.cost < s.chosen.cost && !CostsTie(hand.cost, s.chosen.cost)) {
     s.chosen = hand;
     s.hand_kept = true;
   }

@@ -37,7 +37,6 @@ bool SameDesign(const Spec& spec, const CircuitDesign& a, const CircuitDesign& b
          a.rs.value() == b.rs.value() && a.vdd.value() == b.vdd.value();
 }
 
-
 // The cost a set has to come below to be kept: the kKeepSets-th lowest of the fully scored sets
 // of distinct parts (infinite while there are fewer).
 double KeepBound(const Spec& spec, const std::vector<CircuitDesign>& sets, const std::vector<double>& exact,
@@ -78,7 +77,7 @@ size_t WinnerOf(const std::vector<double>& cost, const std::vector<double>& dist
   if (!std::isfinite(lowest)) return winner;
   // A tie is decided by the parts, not by the last bits of the costs (kCostTie).
   for (size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(cost[i]) || cost[i] > lowest + kCostTie * std::abs(lowest)) continue;
+    if (!std::isfinite(cost[i]) || !CostsTie(cost[i], lowest)) continue;
     if (winner == n || distance[i] < distance[winner]) winner = i;
   }
   return winner;

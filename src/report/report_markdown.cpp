@@ -410,7 +410,7 @@ std::string AlternativesSection(const DesignResult& r) {
     return true;
   };
   const bool equivalent = std::any_of(r.alternatives.begin(), r.alternatives.end(), [&](const Alternative& a) {
-    return std::abs(a.cost - r.chosen.cost) <= kCostTie * std::abs(r.chosen.cost) && same_but_vco(a.design);
+    return CostsTie(a.cost, r.chosen.cost) && same_but_vco(a.design);
   });
   if (r.chosen.snapped.trim.present() && equivalent) {
     md += "\nA set of the chosen one's cost that differs only in R1 and C1 is equivalent: RV1 sets the VCO's R1·C1 "

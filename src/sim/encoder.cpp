@@ -17,13 +17,12 @@ double DPoly(const std::array<double, 6>& c, double x) {
 }
 
 // The τ in [a, b] where the monotonic polynomial reaches `level` (Newton, kept in the bracket,
-// bisection when Newton leaves it; to 1e-13 s). poly_a and poly_b are Poly(c, a) and Poly(c, b),
-// the piece's ends, which every level crossed in the piece shares (computed once per piece).
-double Solve(const std::array<double, 6>& c, double level, double a, double b, double poly_a, double poly_b) {
-  double fa = poly_a - level;
+// bisection when Newton leaves it; to 1e-13 s).
+double Solve(const std::array<double, 6>& c, double level, double a, double b) {
+  double fa = Poly(c, a) - level;
   // The first guess on the chord: a 1 ms piece is nearly linear (the chord's error is of order the
   // curvature times the piece's length squared), so Newton needs fewer steps than from the midpoint.
-  const double fb = poly_b - level;
+  const double fb = Poly(c, b) - level;
   double x = fb != fa ? a + (b - a) * (fa / (fa - fb)) : 0.5 * (a + b);
   if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int i = 0; i < 100; ++i) {
@@ -172,8 +171,7 @@ struct Levels {
 void PieceEdges(const Levels& levels, const std::array<double, 6>& c, double ta, double xa, double xb, double k,
                 std::vector<std::pair<double, bool>>& found) {
   found.clear();
-  const double poly_a = Poly(c, xa), poly_b = Poly(c, xb);
-  const double pa = poly_a * k, pb = poly_b * k;
+  const double pa = Poly(c, xa) * k, pb = Poly(c, xb) * k;
   if (pa == pb) return;
   const bool forward = pb > pa;
   const double plo = std::min(pa, pb), phi = std::max(pa, pb);
@@ -190,7 +188,7 @@ void PieceEdges(const Levels& levels, const std::array<double, 6>& c, double ta,
     if (!in) continue;
     // Moving backwards, a rising-level crossing closes the hole: a falling edge.
     const bool rising = forward ? Levels::Rising(idx) : !Levels::Rising(idx);
-    found.emplace_back(ta + Solve(c, level / k, xa, xb, poly_a, poly_b), rising);
+    found.emplace_back(ta + Solve(c, level / k, xa, xb), rising);
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
